@@ -1,0 +1,108 @@
+//! Osculating conics of rational curves, and dually osculating quadratic
+//! cones of developables ([Pottmann & Farin 1995], §3, eq. 4–5 and
+//! Remark 3.1; `MATH.md` §2).
+//!
+//! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+use super::{MAX_DEGREE, RationalBSpline, RationalBezier, RationalCurve};
+use crate::{Element, Error};
+
+impl<E: Element> RationalBezier<E> {
+    /// The special osculating conic at the start B₀ (eq. 4–5): the
+    /// rational quadratic with homogeneous control vectors
+    ///
+    /// ```text
+    /// B₀,  B₁,  (2(m − 1)/m)·B₂
+    /// ```
+    ///
+    /// which has second-order contact with the curve at t = 0 (its frame
+    /// point F̄₁ ∝ (m/(2(m−1)))·B₁ + B₂). For a curve of planes it is the
+    /// special osculating quadratic cone along the first generator.
+    /// Errors for degree 1.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, PointCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::new(2.0, 1.0, 0.0),
+    ///     DVec3::new(2.0, 3.0, 1.0)], &[1.0, 2.0, 0.5, 1.0]).unwrap();
+    /// let k = c.osculating_conic_at_start().unwrap();
+    /// assert!((k.curvature(0.0).unwrap() - c.curvature(0.0).unwrap()).abs() < 1e-12);
+    /// ```
+    pub fn osculating_conic_at_start(&self) -> Result<RationalBezier<E>, Error> {
+        let m = self.degree();
+        if m < 2 {
+            return Err(Error::Degree {
+                min: 2,
+                max: MAX_DEGREE,
+                found: m,
+            });
+        }
+        let b = self.control_vectors();
+        let factor = 2.0 * (m - 1) as f64 / m as f64;
+        RationalBezier::try_new(vec![b[0], b[1], factor * b[2]])
+    }
+
+    /// The special osculating conic at the end Bₘ: control vectors
+    /// (2(m−1)/m)·B_{m−2}, B_{m−1}, B_m (the start conic of the reversed
+    /// curve, traversed forwards), with contact at its parameter 1.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, PointCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::new(2.0, 1.0, 0.0),
+    ///     DVec3::new(2.0, 3.0, 1.0)], &[1.0, 2.0, 0.5, 1.0]).unwrap();
+    /// let k = c.osculating_conic_at_end().unwrap();
+    /// assert!((k.curvature(1.0).unwrap() - c.curvature(1.0).unwrap()).abs() < 1e-12);
+    /// ```
+    pub fn osculating_conic_at_end(&self) -> Result<RationalBezier<E>, Error> {
+        Ok(self.reversed().osculating_conic_at_start()?.reversed())
+    }
+
+    /// The special osculating conic at the parameter t: the start conic of
+    /// the piece [t, 1] (subdivision; Remark 3.1), or the end conic at
+    /// t = 1. The conic's parameter 0 (1 at t = 1) is the contact point.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, PointCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::new(2.0, 1.0, 0.0),
+    ///     DVec3::new(2.0, 3.0, 1.0)], &[1.0, 2.0, 0.5, 1.0]).unwrap();
+    /// let k = c.osculating_conic(0.6).unwrap();
+    /// assert!((k.point(0.0).unwrap() - c.point(0.6).unwrap()).length() < 1e-14);
+    /// assert!((k.curvature(0.0).unwrap() - c.curvature(0.6).unwrap()).abs() < 1e-11);
+    /// ```
+    pub fn osculating_conic(&self, t: f64) -> Result<RationalBezier<E>, Error> {
+        if t == 1.0 {
+            return self.osculating_conic_at_end();
+        }
+        if t == 0.0 {
+            return self.osculating_conic_at_start();
+        }
+        self.segment(t, 1.0)?.osculating_conic_at_start()
+    }
+}
+
+impl<E: Element> RationalBSpline<E> {
+    /// The special osculating conic (for planes: quadratic cone) at t, from
+    /// the Bézier piece of the span containing t; see
+    /// [`RationalBezier::osculating_conic`]. Its parameter 0 is the
+    /// contact point (1 at the end of the domain).
+    ///
+    /// ```
+    /// use developable::{KnotVector, PointCurve, RationalBSpline};
+    /// use glam::DVec3;
+    /// let c = RationalBSpline::from_weighted(KnotVector::clamped_uniform(3, 5).unwrap(),
+    ///     &[DVec3::ZERO, DVec3::X, DVec3::new(2.0, 1.0, 0.0), DVec3::new(2.0, 3.0, 1.0), DVec3::Z],
+    ///     &[1.0, 2.0, 0.5, 1.0, 1.0]).unwrap();
+    /// let k = c.osculating_conic(0.7).unwrap();
+    /// assert!((k.curvature(0.0).unwrap() - c.curvature(0.7).unwrap()).abs() < 1e-10);
+    /// ```
+    pub fn osculating_conic(&self, t: f64) -> Result<RationalBezier<E>, Error> {
+        let span = self.knots().span(t)?;
+        let u = self.knots().knots();
+        let (a, b) = (u[span], u[span + 1]);
+        let piece = self.segment(a, b)?;
+        let bezier = RationalBezier::try_new(piece.control_vectors().to_vec())?;
+        bezier.osculating_conic((t - a) / (b - a))
+    }
+}

@@ -1,0 +1,426 @@
+//! Validated knot vectors.
+
+use crate::Error;
+
+use super::MAX_DEGREE;
+
+/// A validated knot vector u₀ ≤ u₁ ≤ … ≤ u_{n+m+1} of a B-spline of degree m
+/// with n + 1 control elements (`MATH.md` §2; Piegl & Tiller, ch. 2).
+///
+/// ```text
+/// domain [u_m, u_{n+1}],   span k: u_k ≤ t < u_{k+1},  m ≤ k ≤ n
+/// ```
+///
+/// Invariants checked by [`KnotVector::try_new`]: all knots finite,
+/// non-decreasing, 1 ≤ m ≤ [`MAX_DEGREE`](crate::MAX_DEGREE), at least
+/// 2m + 2 knots; the first and last knot values occur at most m + 1 times,
+/// every other value at most m times (so that the curve is continuous);
+/// the first and last spans of the domain, [u_m, u_{m+1}] and
+/// [u_n, u_{n+1}], are non-empty (otherwise a control element would have
+/// no influence on the curve). Clamped (ends of multiplicity m + 1) and
+/// unclamped vectors are both allowed.
+///
+/// ```
+/// use developable::KnotVector;
+/// // The NURBS Book, Ex. 2.3.
+/// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+/// assert_eq!(u.domain(), (0.0, 5.0));
+/// assert_eq!(u.span(2.5).unwrap(), 4);
+/// assert!(u.is_clamped());
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct KnotVector {
+    knots: Vec<f64>,
+    degree: usize,
+}
+
+impl KnotVector {
+    /// Validates a knot vector for degree m (see the type's invariants).
+    ///
+    /// ```
+    /// use developable::{Error, KnotVector};
+    /// assert!(matches!(KnotVector::try_new(vec![0., 0., 0., 1., 1., 1.], 2), Ok(_)));
+    /// assert_eq!(KnotVector::try_new(vec![0., 0., 0., 0., 1., 1., 1.], 2).unwrap_err(),
+    ///     Error::KnotMultiplicity { value: 0.0, max: 3, found: 4 });
+    /// ```
+    pub fn try_new(knots: Vec<f64>, degree: usize) -> Result<KnotVector, Error> {
+        if degree == 0 || degree > MAX_DEGREE {
+            return Err(Error::Degree {
+                min: 1,
+                max: MAX_DEGREE,
+                found: degree,
+            });
+        }
+        if knots.len() < 2 * degree + 2 {
+            return Err(Error::Count {
+                what: "knots (at least 2·degree + 2)",
+                expected: 2 * degree + 2,
+                found: knots.len(),
+            });
+        }
+        for (index, &value) in knots.iter().enumerate() {
+            if !value.is_finite() {
+                return Err(Error::NonFinite { index, value });
+            }
+            if index > 0 && value < knots[index - 1] {
+                return Err(Error::KnotsDecreasing {
+                    index,
+                    previous: knots[index - 1],
+                    value,
+                });
+            }
+        }
+        let (first, last) = (knots[0], knots[knots.len() - 1]);
+        let mut i = 0;
+        while i < knots.len() {
+            let value = knots[i];
+            let mut j = i;
+            while j < knots.len() && knots[j] == value {
+                j += 1;
+            }
+            let found = j - i;
+            let max = if value == first || value == last {
+                degree + 1
+            } else {
+                degree
+            };
+            if found > max {
+                return Err(Error::KnotMultiplicity { value, max, found });
+            }
+            i = j;
+        }
+        let n = knots.len() - degree - 2;
+        let (start, end) = (knots[degree], knots[n + 1]);
+        if !(start < end) {
+            return Err(Error::EmptyDomain { start, end });
+        }
+        for k in [degree, n] {
+            if knots[k] == knots[k + 1] {
+                return Err(Error::EmptyEndSpan {
+                    index: k,
+                    value: knots[k],
+                });
+            }
+        }
+        Ok(KnotVector { knots, degree })
+    }
+
+    /// The clamped knot vector with uniform interior knots on [0, 1] for
+    /// `count` control elements: 0 (m + 1 times), 1/(n − m + 1), …, 1 (m + 1 times).
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// let u = KnotVector::clamped_uniform(2, 4).unwrap();
+    /// assert_eq!(u.knots(), &[0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]);
+    /// ```
+    pub fn clamped_uniform(degree: usize, count: usize) -> Result<KnotVector, Error> {
+        if count < degree + 1 {
+            return Err(Error::Count {
+                what: "control elements (at least degree + 1)",
+                expected: degree + 1,
+                found: count,
+            });
+        }
+        let spans = count - degree;
+        let mut knots = vec![0.0; degree + 1];
+        knots.extend((1..spans).map(|i| i as f64 / spans as f64));
+        knots.extend(std::iter::repeat_n(1.0, degree + 1));
+        KnotVector::try_new(knots, degree)
+    }
+
+    /// The Bézier knot vector 0 (m + 1 times), 1 (m + 1 times).
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// assert_eq!(KnotVector::bezier(1).unwrap().knots(), &[0.0, 0.0, 1.0, 1.0]);
+    /// ```
+    pub fn bezier(degree: usize) -> Result<KnotVector, Error> {
+        KnotVector::clamped_uniform(degree, degree + 1)
+    }
+
+    /// The Bézier knot vector for a degree already known to be valid.
+    pub(crate) fn bezier_unchecked(degree: usize) -> KnotVector {
+        let mut knots = vec![0.0; degree + 1];
+        knots.extend(std::iter::repeat_n(1.0, degree + 1));
+        KnotVector { knots, degree }
+    }
+
+    /// The knots.
+    #[must_use]
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// The degree m.
+    #[must_use]
+    pub fn degree(&self) -> usize {
+        self.degree
+    }
+
+    /// The number n + 1 of control elements this vector serves
+    /// (knot count − m − 1).
+    #[must_use]
+    pub fn control_count(&self) -> usize {
+        self.knots.len() - self.degree - 1
+    }
+
+    /// The parameter domain [u_m, u_{n+1}].
+    #[must_use]
+    pub fn domain(&self) -> (f64, f64) {
+        let n = self.control_count() - 1;
+        (self.knots[self.degree], self.knots[n + 1])
+    }
+
+    /// Whether both ends have multiplicity m + 1 (the curve interpolates
+    /// its first and last control elements).
+    #[must_use]
+    pub fn is_clamped(&self) -> bool {
+        let (a, b) = self.domain();
+        self.multiplicity(a) == self.degree + 1 && self.multiplicity(b) == self.degree + 1
+    }
+
+    /// The number of knots equal to `value`.
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// assert_eq!((u.multiplicity(4.0), u.multiplicity(0.5)), (2, 0));
+    /// ```
+    #[must_use]
+    pub fn multiplicity(&self, value: f64) -> usize {
+        self.knots.iter().filter(|&&u| u == value).count()
+    }
+
+    /// The distinct knot values with their multiplicities, in order.
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// let u = KnotVector::try_new(vec![0., 0., 1., 1.], 1).unwrap();
+    /// assert_eq!(u.distinct(), vec![(0.0, 2), (1.0, 2)]);
+    /// ```
+    #[must_use]
+    pub fn distinct(&self) -> Vec<(f64, usize)> {
+        let mut out: Vec<(f64, usize)> = Vec::new();
+        for &u in &self.knots {
+            match out.last_mut() {
+                Some((v, count)) if *v == u => *count += 1,
+                _ => out.push((u, 1)),
+            }
+        }
+        out
+    }
+
+    /// Checks that t lies in the domain (NaN does not).
+    pub(crate) fn check_parameter(&self, t: f64) -> Result<(), Error> {
+        let (start, end) = self.domain();
+        if t >= start && t <= end {
+            Ok(())
+        } else {
+            Err(Error::ParameterOutOfDomain { t, start, end })
+        }
+    }
+
+    /// The span index k with u_k ≤ t < u_{k+1} and m ≤ k ≤ n; at the end of
+    /// the domain, the last span n. Errors for t outside the domain.
+    /// Binary search, O(log n).
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 2., 2.], 2).unwrap();
+    /// assert_eq!(u.span(0.0).unwrap(), 2);
+    /// assert_eq!(u.span(1.0).unwrap(), 3);
+    /// assert_eq!(u.span(2.0).unwrap(), 3);
+    /// assert!(u.span(2.5).is_err());
+    /// ```
+    pub fn span(&self, t: f64) -> Result<usize, Error> {
+        self.check_parameter(t)?;
+        Ok(self.span_unchecked(t))
+    }
+
+    /// [`KnotVector::span`] for t already known to be in the domain.
+    pub(crate) fn span_unchecked(&self, t: f64) -> usize {
+        let m = self.degree;
+        let n = self.control_count() - 1;
+        if t >= self.knots[n + 1] {
+            return n; // the last span is non-empty by the invariants
+        }
+        // Largest k in [m, n] with u_k ≤ t.
+        let (mut lo, mut hi) = (m, n + 1);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if self.knots[mid] <= t {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        lo
+    }
+
+    /// The m + 1 B-spline basis functions N_{k−m,m}(t), …, N_{k,m}(t) that
+    /// do not vanish on span k, written into `out[..m+1]`; returns k.
+    /// Cox–de Boor recursion in the triangular form of Piegl & Tiller A2.2:
+    ///
+    /// ```text
+    /// N_{i,0} = [u_i ≤ t < u_{i+1}],
+    /// N_{i,p} = (t − u_i)/(u_{i+p} − u_i)·N_{i,p−1} + (u_{i+p+1} − t)/(u_{i+p+1} − u_{i+1})·N_{i+1,p−1}
+    /// ```
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// // The NURBS Book, Ex. 2.3: N₂,₂ = 1/8, N₃,₂ = 6/8, N₄,₂ = 1/8 at u = 5/2.
+    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// let mut n = [0.0; 3];
+    /// assert_eq!(u.basis(2.5, &mut n).unwrap(), 4);
+    /// assert_eq!(n, [0.125, 0.75, 0.125]);
+    /// ```
+    pub fn basis(&self, t: f64, out: &mut [f64]) -> Result<usize, Error> {
+        let m = self.degree;
+        if out.len() < m + 1 {
+            return Err(Error::BufferLength {
+                expected: m + 1,
+                found: out.len(),
+            });
+        }
+        let k = self.span(t)?;
+        let u = &self.knots;
+        let mut left = [0.0; MAX_DEGREE + 1];
+        let mut right = [0.0; MAX_DEGREE + 1];
+        out[0] = 1.0;
+        for j in 1..=m {
+            left[j] = t - u[k + 1 - j];
+            right[j] = u[k + j] - t;
+            let mut saved = 0.0;
+            for r in 0..j {
+                let temp = out[r] / (right[r + 1] + left[j - r]);
+                out[r] = saved + right[r + 1] * temp;
+                saved = left[j - r] * temp;
+            }
+            out[j] = saved;
+        }
+        Ok(k)
+    }
+
+    /// A single basis function N_{i,m}(t) by the Cox–de Boor recursion
+    /// (0/0 := 0), independent of [`KnotVector::basis`] (for checks).
+    /// At the right end of the domain the half-open convention is closed so
+    /// that the basis sums to one there too. Errors for i > n or t outside
+    /// the domain.
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// assert_eq!(u.basis_function(3, 2.5).unwrap(), 0.75);
+    /// ```
+    pub fn basis_function(&self, i: usize, t: f64) -> Result<f64, Error> {
+        let count = self.control_count();
+        if i >= count {
+            return Err(Error::Count {
+                what: "basis function index bound",
+                expected: count,
+                found: i,
+            });
+        }
+        self.check_parameter(t)?;
+        let k = self.span_unchecked(t);
+        let u = &self.knots;
+        let m = self.degree;
+        let mut n = [0.0; MAX_DEGREE + 1];
+        for (j, nj) in n.iter_mut().enumerate().take(m + 1) {
+            *nj = if i + j == k { 1.0 } else { 0.0 };
+        }
+        for p in 1..=m {
+            for j in 0..=m - p {
+                let a = i + j;
+                let d1 = u[a + p] - u[a];
+                let d2 = u[a + p + 1] - u[a + 1];
+                let l = if d1 > 0.0 {
+                    (t - u[a]) / d1 * n[j]
+                } else {
+                    0.0
+                };
+                let r = if d2 > 0.0 {
+                    (u[a + p + 1] - t) / d2 * n[j + 1]
+                } else {
+                    0.0
+                };
+                n[j] = l + r;
+            }
+        }
+        Ok(n[0])
+    }
+
+    /// The knot vector of the same curve on the reversed parameter,
+    /// u'ᵢ = a + b − u_{N−i} with [a, b] the domain.
+    pub(crate) fn reversed(&self) -> KnotVector {
+        let (a, b) = self.domain();
+        let knots = self.knots.iter().rev().map(|&u| a + b - u).collect();
+        KnotVector {
+            knots,
+            degree: self.degree,
+        }
+    }
+
+    /// The knots mapped by the affine map sending the domain onto [c, d].
+    pub(crate) fn mapped(&self, c: f64, d: f64) -> Result<KnotVector, Error> {
+        let (a, b) = self.domain();
+        let s = (d - c) / (b - a);
+        let knots = self.knots.iter().map(|&u| c + (u - a) * s).collect();
+        KnotVector::try_new(knots, self.degree)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_vectors() {
+        assert!(matches!(
+            KnotVector::try_new(vec![0.0, 0.0, 1.0, f64::NAN], 1),
+            Err(Error::NonFinite { index: 3, .. })
+        ));
+        assert!(matches!(
+            KnotVector::try_new(vec![0.0, 0.0, 1.0], 1),
+            Err(Error::Count { .. })
+        ));
+        assert!(matches!(
+            KnotVector::try_new(vec![0.0, 0.0, 1.0, 1.0], 0),
+            Err(Error::Degree { .. })
+        ));
+        assert!(matches!(
+            KnotVector::try_new(vec![0.0, 0.0, 0.0, 0.0], 1),
+            Err(Error::KnotMultiplicity { .. })
+        ));
+        // interior multiplicity m + 1 = 3 for degree 2
+        assert_eq!(
+            KnotVector::try_new(vec![0., 0., 0., 1., 1., 1., 2., 2., 2.], 2).unwrap_err(),
+            Error::KnotMultiplicity {
+                value: 1.0,
+                max: 2,
+                found: 3
+            }
+        );
+        // unclamped with an empty first span
+        assert!(matches!(
+            KnotVector::try_new(vec![0., 1., 2., 2., 3., 4., 5.], 2),
+            Err(Error::EmptyEndSpan { index: 2, .. })
+        ));
+    }
+
+    #[test]
+    fn basis_sums_to_one_and_matches_single_functions() {
+        let u = KnotVector::try_new(vec![0., 0.5, 1., 1., 2., 3., 4.5, 5., 6.], 3).unwrap();
+        let (a, b) = u.domain();
+        for s in 0..=20 {
+            let t = a + (b - a) * s as f64 / 20.0;
+            let mut n = [0.0; 4];
+            let k = u.basis(t, &mut n).unwrap();
+            assert!((n.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+            for (j, nj) in n.iter().enumerate() {
+                let single = u.basis_function(k - 3 + j, t).unwrap();
+                assert!((single - nj).abs() < 1e-14, "t={t} j={j}");
+            }
+        }
+    }
+}

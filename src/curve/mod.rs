@@ -1,0 +1,54 @@
+//! Rational Bézier and B-spline curves whose elements are points or planes
+//! ([Pottmann & Farin 1995], §3; `MATH.md` §2).
+//!
+//! One implementation serves both kinds: the kernels in `kernel` run on raw
+//! homogeneous vectors, and [`RationalCurve`] provides evaluation, levels,
+//! frames and the variation-diminishing tools for every curve. What only
+//! makes sense for one kind lives in [`PointCurve`] and [`PlaneCurve`].
+//!
+//! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+mod bezier;
+mod bspline;
+mod conic;
+mod frames;
+mod kernel;
+mod knots;
+mod plane_curve;
+mod point_curve;
+mod rational_curve;
+mod roots;
+
+pub use bezier::{BezierCurve, DualBezier, RationalBezier};
+pub use bspline::{BSplineCurve, DualBSpline, RationalBSpline};
+pub use kernel::{Level, MAX_DEGREE, bernstein};
+pub use knots::KnotVector;
+pub use plane_curve::PlaneCurve;
+pub use point_curve::PointCurve;
+pub use rational_curve::RationalCurve;
+
+use glam::{DVec3, DVec4};
+
+use crate::Error;
+
+/// The homogeneous vectors (ωᵢ·pᵢ, ωᵢ) of weighted Cartesian points.
+fn weighted_vectors(points: &[DVec3], weights: &[f64]) -> Result<Vec<DVec4>, Error> {
+    if points.len() != weights.len() {
+        return Err(Error::Count {
+            what: "weights",
+            expected: points.len(),
+            found: weights.len(),
+        });
+    }
+    points
+        .iter()
+        .zip(weights)
+        .enumerate()
+        .map(|(i, (p, &w))| {
+            crate::error::check_finite(p.extend(w), i)?;
+            let v = (*p * w).extend(w);
+            crate::error::check_homogeneous(v, i)?;
+            Ok(v)
+        })
+        .collect()
+}

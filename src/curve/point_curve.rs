@@ -1,0 +1,165 @@
+//! What only a curve of points has: Cartesian derivatives, curvature,
+//! torsion, tangent line and osculating plane.
+
+use glam::{DVec3, DVec4};
+
+use super::RationalCurve;
+use crate::projective::DEPENDENCE_TOLERANCE;
+use crate::{Error, Line, Plane, Point, wedge};
+
+/// Cartesian differential geometry of a rational curve of points
+/// (implemented for every [`RationalCurve`] of [`Point`]s).
+///
+/// With the homogeneous curve X(t) = (A(t), w(t)) and c = A/w, the
+/// Cartesian derivatives follow from Leibniz' rule applied to A = w·c:
+///
+/// ```text
+/// c′   = (A′ − w′c) / w
+/// c″   = (A″ − 2w′c′ − w″c) / w
+/// c‴   = (A‴ − 3w′c″ − 3w″c′ − w‴c) / w
+/// κ = ‖c′ × c″‖ / ‖c′‖³,    τ = (c′ × c″)·c‴ / ‖c′ × c″‖²
+/// ```
+///
+/// ```
+/// use developable::{BezierCurve, PointCurve};
+/// use glam::DVec3;
+/// // A quarter of the unit circle: curvature 1, torsion 0.
+/// let w = std::f64::consts::FRAC_1_SQRT_2;
+/// let c = BezierCurve::from_weighted(&[DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y], &[1.0, w, 1.0]).unwrap();
+/// assert!((c.curvature(0.4).unwrap() - 1.0).abs() < 1e-13);
+/// assert!(c.torsion(0.4).unwrap().abs() < 1e-13);
+/// ```
+pub trait PointCurve: RationalCurve<Element = Point> {
+    /// The Cartesian point C(t); errors at a point at infinity.
+    fn point(&self, t: f64) -> Result<DVec3, Error> {
+        Ok(self.cartesian_derivatives(t)?[0])
+    }
+
+    /// The Cartesian point and its first three derivatives
+    /// [c, c′, c″, c‴] at t. Errors outside the domain and where the curve
+    /// is at infinity (|w| ≤ τ·‖X‖, τ = [`DEPENDENCE_TOLERANCE`]).
+    ///
+    /// ```
+    /// use developable::{BezierCurve, PointCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::new(2.0, 2.0, 0.0)],
+    ///     &[1.0, 1.0, 1.0]).unwrap(); // (2t, 2t², 0)
+    /// let [p, d1, d2, d3] = c.cartesian_derivatives(0.5).unwrap();
+    /// assert_eq!((p, d1, d2, d3), (DVec3::new(1.0, 0.5, 0.0), DVec3::new(2.0, 2.0, 0.0),
+    ///     DVec3::new(0.0, 4.0, 0.0), DVec3::ZERO));
+    /// ```
+    fn cartesian_derivatives(&self, t: f64) -> Result<[DVec3; 4], Error> {
+        let mut h = [DVec4::ZERO; 4];
+        self.derivatives_into(t, &mut h)?;
+        cartesian_from_homogeneous(h).ok_or(Error::Degenerate {
+            what: "finite point",
+            t,
+        })
+    }
+
+    /// The curvature κ(t) = ‖c′ × c″‖/‖c′‖³; errors at infinity or where
+    /// c′ = 0.
+    fn curvature(&self, t: f64) -> Result<f64, Error> {
+        let [_, d1, d2, _] = self.cartesian_derivatives(t)?;
+        let speed = d1.length();
+        let k = d1.cross(d2).length() / (speed * speed * speed);
+        if speed == 0.0 || !k.is_finite() {
+            return Err(Error::Degenerate {
+                what: "curvature (stationary point)",
+                t,
+            });
+        }
+        Ok(k)
+    }
+
+    /// The torsion τ(t) = (c′ × c″)·c‴/‖c′ × c″‖²; errors where the
+    /// osculating plane is undefined (‖c′ × c″‖ ≤ τ·‖c′‖‖c″‖ with
+    /// τ = [`DEPENDENCE_TOLERANCE`]: an inflection or a straight piece).
+    ///
+    /// ```
+    /// use developable::{BezierCurve, PointCurve};
+    /// use glam::DVec3;
+    /// // The twisted cubic (t, t², t³) on [0, 1]: τ(0) = 3.
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::new(1.0 / 3.0, 0.0, 0.0),
+    ///     DVec3::new(2.0 / 3.0, 1.0 / 3.0, 0.0), DVec3::ONE], &[1.0; 4]).unwrap();
+    /// assert!((c.torsion(0.0).unwrap() - 3.0).abs() < 1e-13);
+    /// ```
+    fn torsion(&self, t: f64) -> Result<f64, Error> {
+        let [_, d1, d2, d3] = self.cartesian_derivatives(t)?;
+        let b = d1.cross(d2);
+        if !(b.length() > DEPENDENCE_TOLERANCE * d1.length() * d2.length()) {
+            return Err(Error::Degenerate {
+                what: "torsion (undefined osculating plane)",
+                t,
+            });
+        }
+        Ok(b.dot(d3) / b.length_squared())
+    }
+
+    /// The tangent line at t, spanned by the two points of the penultimate
+    /// de Casteljau / de Boor step (`MATH.md` §2). Errors where they
+    /// coincide (a singular point).
+    ///
+    /// ```
+    /// use developable::{BezierCurve, PointCurve, RationalCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0, 2.0, 1.0]).unwrap();
+    /// let l = c.tangent_line(0.3).unwrap();
+    /// assert!(l.contains(c.eval(0.3).unwrap()));
+    /// ```
+    fn tangent_line(&self, t: f64) -> Result<Line, Error> {
+        let [a, b] = self.penultimate(t)?;
+        let deg = || Error::Degenerate {
+            what: "tangent line",
+            t,
+        };
+        let (p, q) = (
+            Point::try_from_homogeneous(a).map_err(|_| deg())?,
+            Point::try_from_homogeneous(b).map_err(|_| deg())?,
+        );
+        Line::from_points(p, q).ok_or_else(deg)
+    }
+
+    /// The osculating plane at t, spanned by the three points of the
+    /// antepenultimate step. Errors for degree 1 and where they are
+    /// collinear.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, Plane, PointCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0, 2.0, 1.0]).unwrap();
+    /// assert!(c.osculating_plane(0.7).unwrap().coincides_within(Plane::XY, 1e-12));
+    /// # use developable::Element;
+    /// ```
+    fn osculating_plane(&self, t: f64) -> Result<Plane, Error> {
+        let [a, b, c] = self.antepenultimate(t)?;
+        let deg = || Error::Degenerate {
+            what: "osculating plane",
+            t,
+        };
+        let p = |v| Point::try_from_homogeneous(v).map_err(|_| deg());
+        wedge(p(a)?, p(b)?, p(c)?).ok_or_else(deg)
+    }
+}
+
+impl<C: RationalCurve<Element = Point> + ?Sized> PointCurve for C {}
+
+/// [c, c′, c″, c‴] from [X, X′, X″, X‴], `None` at infinity.
+pub(crate) fn cartesian_from_homogeneous(h: [DVec4; 4]) -> Option<[DVec3; 4]> {
+    let w = [h[0].w, h[1].w, h[2].w, h[3].w];
+    let a = [
+        h[0].truncate(),
+        h[1].truncate(),
+        h[2].truncate(),
+        h[3].truncate(),
+    ];
+    if !(w[0].abs() > DEPENDENCE_TOLERANCE * h[0].length()) {
+        return None;
+    }
+    let c0 = a[0] / w[0];
+    let c1 = (a[1] - w[1] * c0) / w[0];
+    let c2 = (a[2] - 2.0 * w[1] * c1 - w[2] * c0) / w[0];
+    let c3 = (a[3] - 3.0 * w[1] * c2 - 3.0 * w[2] * c1 - w[3] * c0) / w[0];
+    let out = [c0, c1, c2, c3];
+    out.iter().all(|v| v.is_finite()).then_some(out)
+}

@@ -1,0 +1,265 @@
+//! The interface shared by rational Bézier and B-spline curves of points or
+//! planes.
+
+use glam::DVec4;
+
+use super::{Level, roots};
+use crate::projective::DEPENDENCE_TOLERANCE;
+use crate::{Element, Error};
+
+/// A rational curve over homogeneous elements (`MATH.md` §2):
+///
+/// ```text
+/// C(t) = Σᵢ Nᵢᵐ(t)·Dᵢ,   t ∈ [a, b]
+/// ```
+///
+/// with Bernstein polynomials (Bézier) or B-splines (B-spline) as Nᵢᵐ and
+/// homogeneous 4-vectors Dᵢ that are points or planes. The required methods
+/// are the two evaluation kernels; everything else is provided and serves
+/// both element kinds. Evaluation never allocates.
+///
+/// ```
+/// use developable::{Point, RationalBezier, RationalCurve};
+/// use glam::{DVec3, DVec4};
+/// // A quarter circle as a rational quadratic.
+/// let w = std::f64::consts::FRAC_1_SQRT_2;
+/// let c = RationalBezier::<Point>::from_weighted(
+///     &[DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y], &[1.0, w, 1.0]).unwrap();
+/// let p = c.eval(0.3).unwrap().to_cartesian().unwrap();
+/// assert!((p.length() - 1.0).abs() < 1e-15);
+/// ```
+pub trait RationalCurve {
+    /// Points or planes.
+    type Element: Element;
+
+    /// The degree m.
+    fn degree(&self) -> usize;
+
+    /// The parameter domain [a, b] ([0, 1] for Bézier curves).
+    fn domain(&self) -> (f64, f64);
+
+    /// The homogeneous control vectors Dᵢ (normalized: the frame elements
+    /// are Dᵢ + Dᵢ₊₁).
+    fn control_vectors(&self) -> &[DVec4];
+
+    /// Writes the homogeneous derivatives C⁽ʲ⁾(t), j = 0 … `out.len()` − 1,
+    /// into `out` (orders above the degree are zero). Errors for t outside
+    /// the domain.
+    fn derivatives_into(&self, t: f64, out: &mut [DVec4]) -> Result<(), Error>;
+
+    /// Level r (0 ≤ r ≤ m) of the de Casteljau / de Boor pyramid at t:
+    /// m − r + 1 vectors spanning, at r = m − 1, the tangent of a point
+    /// curve or the generator of a plane curve, and at r = m − 2 its
+    /// osculating plane or point of regression.
+    fn level(&self, t: f64, r: usize) -> Result<Level, Error>;
+
+    /// Calls `visit(a, b, bezier)` for every non-empty span [a, b] of the
+    /// domain with the span's Bézier control vectors (local parameter
+    /// s = (t − a)/(b − a)), in order, without allocating.
+    fn visit_bezier_pieces(&self, visit: &mut dyn FnMut(f64, f64, &[DVec4]));
+
+    /// The largest norm of a control vector, the scale of the curve's
+    /// homogeneous values (used by the scale-free tolerances).
+    #[must_use]
+    fn scale(&self) -> f64 {
+        self.control_vectors()
+            .iter()
+            .map(|v| v.length())
+            .fold(0.0, f64::max)
+    }
+
+    /// The homogeneous value C(t) (it may be zero at a base point).
+    ///
+    /// ```
+    /// use developable::{Plane, RationalBezier, RationalCurve};
+    /// use glam::DVec4;
+    /// let u = RationalBezier::<Plane>::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+    /// assert_eq!(u.eval_homogeneous(0.5).unwrap(), DVec4::new(0.5, 0.5, 0.0, 0.0));
+    /// assert!(u.eval_homogeneous(1.5).is_err());
+    /// ```
+    fn eval_homogeneous(&self, t: f64) -> Result<DVec4, Error> {
+        let mut out = [DVec4::ZERO];
+        self.derivatives_into(t, &mut out)?;
+        Ok(out[0])
+    }
+
+    /// The element C(t). Errors outside the domain and at a base point
+    /// (‖C(t)‖ ≤ τ·scale, τ = [`DEPENDENCE_TOLERANCE`]).
+    fn eval(&self, t: f64) -> Result<Self::Element, Error> {
+        let v = self.eval_homogeneous(t)?;
+        if !(v.length() > DEPENDENCE_TOLERANCE * self.scale()) {
+            return Err(Error::BasePoint { t });
+        }
+        Self::Element::try_from_vector(v)
+    }
+
+    /// The homogeneous derivative of the given order at t.
+    ///
+    /// ```
+    /// use developable::{Point, RationalBezier, RationalCurve};
+    /// use glam::DVec4;
+    /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 1.0)]).unwrap();
+    /// assert_eq!(c.derivative(0.7, 1).unwrap(), DVec4::new(1.0, 0.0, 0.0, 0.0));
+    /// assert_eq!(c.derivative(0.7, 2).unwrap(), DVec4::ZERO);
+    /// ```
+    fn derivative(&self, t: f64, order: usize) -> Result<DVec4, Error> {
+        if order <= super::MAX_DEGREE {
+            let mut out = [DVec4::ZERO; super::MAX_DEGREE + 1];
+            self.derivatives_into(t, &mut out[..=order])?;
+            Ok(out[order])
+        } else {
+            self.derivatives_into(t, &mut [DVec4::ZERO])?;
+            Ok(DVec4::ZERO)
+        }
+    }
+
+    /// Evaluates the homogeneous values at many parameters into a caller's
+    /// buffer of equal length, without allocating. Errors on a length
+    /// mismatch or the first parameter outside the domain.
+    ///
+    /// ```
+    /// use developable::{Point, RationalBezier, RationalCurve};
+    /// use glam::DVec4;
+    /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(2.0, 0.0, 0.0, 1.0)]).unwrap();
+    /// let mut out = [DVec4::ZERO; 3];
+    /// c.eval_many(&[0.0, 0.5, 1.0], &mut out).unwrap();
+    /// assert_eq!(out[1], DVec4::new(1.0, 0.0, 0.0, 1.0));
+    /// ```
+    fn eval_many(&self, ts: &[f64], out: &mut [DVec4]) -> Result<(), Error> {
+        if ts.len() != out.len() {
+            return Err(Error::BufferLength {
+                expected: ts.len(),
+                found: out.len(),
+            });
+        }
+        for (o, &t) in out.iter_mut().zip(ts) {
+            *o = self.eval_homogeneous(t)?;
+        }
+        Ok(())
+    }
+
+    /// The two vectors of the penultimate step (level m − 1): for points
+    /// they span the tangent line, for planes the generator (`MATH.md` §2).
+    fn penultimate(&self, t: f64) -> Result<[DVec4; 2], Error> {
+        let m = self.degree();
+        let level = self.level(t, m - 1)?;
+        let s = level.as_slice();
+        Ok([s[0], s[1]])
+    }
+
+    /// The three vectors of the antepenultimate step (level m − 2): for
+    /// points they span the osculating plane, for planes they meet in the
+    /// point of regression. Errors for degree 1.
+    fn antepenultimate(&self, t: f64) -> Result<[DVec4; 3], Error> {
+        let m = self.degree();
+        if m < 2 {
+            return Err(Error::Degree {
+                min: 2,
+                max: super::MAX_DEGREE,
+                found: m,
+            });
+        }
+        let level = self.level(t, m - 2)?;
+        let s = level.as_slice();
+        Ok([s[0], s[1], s[2]])
+    }
+
+    /// The frame element Fᵢ = Dᵢ + Dᵢ₊₁ of leg i, `None` when i is not a
+    /// leg or the vector vanishes (the two elements coincide).
+    ///
+    /// ```
+    /// use developable::{Point, RationalBezier, RationalCurve};
+    /// use glam::{DVec3, DVec4};
+    /// let c = RationalBezier::<Point>::from_weighted(&[DVec3::ZERO, DVec3::X], &[1.0, 3.0]).unwrap();
+    /// let f = c.frame(0).unwrap().to_cartesian().unwrap();
+    /// assert_eq!(f, DVec3::new(0.75, 0.0, 0.0)); // divides the leg 3 : 1
+    /// assert!(c.frame(1).is_none());
+    /// ```
+    fn frame(&self, i: usize) -> Option<Self::Element> {
+        let f = super::frames::frame_vector(self.control_vectors(), i)?;
+        Self::Element::try_from_vector(f).ok()
+    }
+
+    /// The number of sign changes of `H·D₀, …, H·Dₙ` for a dual element H
+    /// (a plane for a point curve, a point for a plane curve), skipping
+    /// values with `|H·Dᵢ| ≤ τ·‖H‖‖Dᵢ‖`, τ = [`DEPENDENCE_TOLERANCE`].
+    /// By the projective variation-diminishing property (`MATH.md` §2) it
+    /// bounds the number of roots of `H·C(t)` inside the domain, whatever
+    /// the signs of the weights.
+    ///
+    /// ```
+    /// use developable::{Plane, Point, RationalBezier, RationalCurve};
+    /// use glam::DVec4;
+    /// let c = RationalBezier::<Point>::try_new(vec![
+    ///     DVec4::new(0.0, 0.0, -1.0, 1.0), DVec4::new(1.0, 0.0, 2.0, 1.0),
+    ///     DVec4::new(2.0, 0.0, -1.0, 1.0)]).unwrap();
+    /// assert_eq!(c.sign_changes(Plane::XY), 2);
+    /// assert_eq!(c.roots(Plane::XY).unwrap().len(), 2);
+    /// ```
+    fn sign_changes(&self, dual: <Self::Element as Element>::Dual) -> usize {
+        let h = dual.vector();
+        let hn = h.length();
+        let values = self.control_vectors().iter().map(|d| {
+            let s = h.dot(*d);
+            if s.abs() <= DEPENDENCE_TOLERANCE * hn * d.length() {
+                0.0
+            } else {
+                s
+            }
+        });
+        roots::count_sign_changes(values)
+    }
+
+    /// The parameters in the domain where the curve meets a dual element H
+    /// (a point curve meets a plane; a developable's tangent plane passes
+    /// through a point): the roots of `f(t) = H·C(t)`, sorted. Isolated by
+    /// Bézier subdivision with Descartes' rule of signs on each span's
+    /// Bernstein coefficients, then refined by safeguarded regula falsi to
+    /// a few ulps; roots of even multiplicity are found to about √ε.
+    /// `None` when f vanishes identically on a span (the curve, or a piece
+    /// of it, lies in H). Coefficients below τ·‖H‖·‖bᵢ‖
+    /// (τ = [`DEPENDENCE_TOLERANCE`]) count as zero.
+    ///
+    /// ```
+    /// use developable::{Plane, Point, RationalBezier, RationalCurve};
+    /// use glam::DVec3;
+    /// let c = RationalBezier::<Point>::from_weighted(
+    ///     &[DVec3::new(0.0, 0.0, -1.0), DVec3::new(1.0, 0.0, 3.0), DVec3::new(2.0, 0.0, -1.0)],
+    ///     &[1.0, 1.0, 1.0]).unwrap();
+    /// // z(t) = −(1−t)² + 6t(1−t) − t² vanishes at t = (4 ± √8)/8.
+    /// let r = c.roots(Plane::XY).unwrap();
+    /// assert!((r[0] - (4.0 - 8f64.sqrt()) / 8.0).abs() < 1e-15);
+    /// assert!(c.roots(Plane::from_equation(1.0, 0.0, 0.0, 0.0).unwrap()).unwrap() == vec![0.0]);
+    /// ```
+    fn roots(&self, dual: <Self::Element as Element>::Dual) -> Option<Vec<f64>> {
+        let h = dual.vector();
+        let hn = h.length();
+        let mut out = Vec::new();
+        let mut identically_zero = false;
+        self.visit_bezier_pieces(&mut |a, b, piece| {
+            let mut c = [0.0; super::MAX_DEGREE + 1];
+            let mut scale = 0.0_f64;
+            for (ci, d) in c.iter_mut().zip(piece) {
+                let s = h.dot(*d);
+                let bound = hn * d.length();
+                scale = scale.max(bound);
+                *ci = if s.abs() <= DEPENDENCE_TOLERANCE * bound {
+                    0.0
+                } else {
+                    s
+                };
+            }
+            if !roots::bernstein_roots(&c[..piece.len()], a, b, scale, &mut out) {
+                identically_zero = true;
+            }
+        });
+        if identically_zero {
+            return None;
+        }
+        out.sort_by(f64::total_cmp);
+        let (a, b) = self.domain();
+        let merge = 4.0 * f64::EPSILON * a.abs().max(b.abs()).max(b - a);
+        out.dedup_by(|x, y| (*x - *y).abs() <= merge);
+        Some(out)
+    }
+}

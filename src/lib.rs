@@ -1,0 +1,60 @@
+//! # developable
+//!
+//! Developable rational Bézier and B-spline surfaces in dual form, after
+//! H. Pottmann and G. Farin, *Developable rational Bézier and B-spline
+//! surfaces*, Computer Aided Geometric Design 12 (1995) 513–531
+//! ([Pottmann & Farin 1995]).
+//!
+//! A developable surface is the envelope of a one-parameter family of
+//! planes U(t) = Σ Nᵢ(t)·Dᵢ*: a *curve of planes*. By the principle of
+//! duality every projective curve algorithm (de Casteljau, de Boor, frame
+//! points, variation diminishing, osculating conics) serves curves of
+//! points and curves of planes alike; in this crate each is written once
+//! over homogeneous vectors.
+//!
+//! * Projective primitives: [`Point`], [`Plane`], [`Line`] (Plücker
+//!   coordinates), the triple [`wedge`], [`Projectivity`].
+//! * Rational curves over either kind: [`RationalBezier`],
+//!   [`RationalBSpline`] (with the aliases [`BezierCurve`], [`DualBezier`],
+//!   [`BSplineCurve`], [`DualBSpline`]), validated [`KnotVector`]s, the
+//!   shared interface [`RationalCurve`], and the kind-specific
+//!   [`PointCurve`] (curvature, torsion, tangent) and [`PlaneCurve`]
+//!   (generator, point of regression).
+//!
+//! Conventions (`MATH.md` §1): homogeneous vectors put the weight **last**,
+//! a plane (a, b, c, d) is ax + by + cz + dw = 0, and every tolerance is
+//! scale-free (see [`INCIDENCE_TOLERANCE`], [`DEPENDENCE_TOLERANCE`]).
+//!
+//! ```
+//! use developable::{DualBezier, Element, PlaneCurve, Point, RationalCurve};
+//! use glam::{DVec3, DVec4};
+//!
+//! // A dual quadratic: three tangent planes of the cone x² + y² = z²
+//! // (vertex at the origin) as control planes.
+//! let u = DualBezier::try_new(vec![
+//!     DVec4::new(1.0, 0.0, -1.0, 0.0),
+//!     DVec4::new(0.0, 1.0, 0.0, 0.0),
+//!     DVec4::new(-1.0, 0.0, -1.0, 0.0),
+//! ]).unwrap();
+//! // Every tangent plane contains the vertex, the point of regression.
+//! let vertex = u.regression_point(0.3).unwrap();
+//! assert!(vertex.coincides(Point::ORIGIN));
+//! // The generator lies in its tangent plane.
+//! assert!(u.generator(0.3).unwrap().lies_in(u.eval(0.3).unwrap()));
+//! ```
+//!
+//! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+mod curve;
+mod error;
+mod projective;
+
+pub use curve::{
+    BSplineCurve, BezierCurve, DualBSpline, DualBezier, KnotVector, Level, MAX_DEGREE, PlaneCurve,
+    PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
+};
+pub use error::Error;
+pub use projective::{
+    DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
+    projective_distance, wedge,
+};

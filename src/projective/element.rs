@@ -1,0 +1,146 @@
+//! The two kinds of elements a curve can be made of: points and planes.
+
+use std::fmt::Debug;
+
+use glam::DVec4;
+
+use super::{Plane, Point, Projectivity, projective_distance};
+use crate::Error;
+
+pub(crate) mod sealed {
+    use glam::DVec4;
+
+    /// Seals [`Element`](super::Element) and lets the crate wrap vectors
+    /// it knows to be valid without re-checking them.
+    pub trait Sealed {
+        /// Wraps a vector known to be finite and non-zero.
+        fn wrap(v: DVec4) -> Self;
+    }
+    impl Sealed for super::Point {
+        fn wrap(v: DVec4) -> Self {
+            super::Point(v)
+        }
+    }
+    impl Sealed for super::Plane {
+        fn wrap(v: DVec4) -> Self {
+            super::Plane(v)
+        }
+    }
+}
+
+/// A projective element represented by a non-zero homogeneous 4-vector:
+/// a [`Point`] or a [`Plane`].
+///
+/// By the principle of duality every curve algorithm of the crate is written
+/// once over the raw vectors and serves both kinds; this trait only says how
+/// to wrap and unwrap a vector and how a projective map acts on it
+/// (`X ↦ M·X` for points, `V ↦ M⁻ᵀ·V` for planes, so that incidence
+/// `V·X = 0` is kept). It is sealed: points and planes are the only kinds.
+///
+/// ```
+/// use developable::{Element, Plane, Point};
+/// use glam::DVec3;
+/// let p = Point::from_cartesian(DVec3::new(1.0, 2.0, 0.0)).unwrap();
+/// // A point and a plane are incident when their vectors are orthogonal.
+/// assert_eq!(p.incidence(Plane::XY), 0.0);
+/// assert_eq!(<Point as Element>::KIND, "point");
+/// ```
+pub trait Element: Copy + Debug + PartialEq + sealed::Sealed + 'static {
+    /// The dual kind: planes for points, points for planes.
+    type Dual: Element<Dual = Self>;
+
+    /// "point" or "plane", for messages.
+    const KIND: &'static str;
+
+    /// The homogeneous vector (weight last for points, (a, b, c, d) for planes).
+    fn vector(self) -> DVec4;
+
+    /// Wraps a vector; errors when it is zero or not finite.
+    fn try_from_vector(v: DVec4) -> Result<Self, Error>;
+
+    /// The action of a projective map on a vector of this kind.
+    fn map_vector(map: &Projectivity, v: DVec4) -> DVec4;
+
+    /// The image under a projective map.
+    #[must_use]
+    fn transformed(self, map: &Projectivity) -> Self;
+
+    /// The incidence form `self · other`; zero when the element lies on
+    /// its dual (a point on a plane, a plane through a point).
+    #[inline]
+    #[must_use]
+    fn incidence(self, other: Self::Dual) -> f64 {
+        self.vector().dot(other.vector())
+    }
+
+    /// Scale-free incidence test `|V·X| ≤ tol·‖V‖·‖X‖`.
+    #[inline]
+    #[must_use]
+    fn is_incident_within(self, other: Self::Dual, tol: f64) -> bool {
+        let (a, b) = (self.vector(), other.vector());
+        super::is_negligible(a.dot(b), a.length() * b.length(), tol)
+    }
+
+    /// Whether two elements are the same projective element within the
+    /// default scale-free [`INCIDENCE_TOLERANCE`](crate::INCIDENCE_TOLERANCE)
+    /// (see [`projective_distance`]).
+    #[inline]
+    #[must_use]
+    fn coincides(self, other: Self) -> bool {
+        self.coincides_within(other, super::INCIDENCE_TOLERANCE)
+    }
+
+    /// Whether two elements are the same projective element, up to a
+    /// scale-free tolerance ([`projective_distance`] ≤ `tol`).
+    #[inline]
+    #[must_use]
+    fn coincides_within(self, other: Self, tol: f64) -> bool {
+        projective_distance(self.vector(), other.vector()) <= tol
+    }
+}
+
+impl Element for Point {
+    type Dual = Plane;
+    const KIND: &'static str = "point";
+
+    #[inline]
+    fn vector(self) -> DVec4 {
+        self.homogeneous()
+    }
+
+    fn try_from_vector(v: DVec4) -> Result<Self, Error> {
+        Point::try_from_homogeneous(v)
+    }
+
+    #[inline]
+    fn map_vector(map: &Projectivity, v: DVec4) -> DVec4 {
+        map.matrix() * v
+    }
+
+    fn transformed(self, map: &Projectivity) -> Self {
+        map.apply_point(self)
+    }
+}
+
+impl Element for Plane {
+    type Dual = Point;
+    const KIND: &'static str = "plane";
+
+    #[inline]
+    fn vector(self) -> DVec4 {
+        self.homogeneous()
+    }
+
+    fn try_from_vector(v: DVec4) -> Result<Self, Error> {
+        Plane::try_from_homogeneous(v)
+    }
+
+    #[inline]
+    fn map_vector(map: &Projectivity, v: DVec4) -> DVec4 {
+        map.inverse_transpose() * v
+    }
+
+    fn transformed(self, map: &Projectivity) -> Self {
+        map.apply_plane(self)
+    }
+}

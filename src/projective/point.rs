@@ -1,0 +1,198 @@
+//! Points of P³ in homogeneous coordinates, weight last.
+
+use glam::{DVec3, DVec4};
+
+use super::{DEPENDENCE_TOLERANCE, Plane};
+use crate::Error;
+use crate::error::check_homogeneous;
+
+/// A point of real projective 3-space: a non-zero, finite homogeneous vector
+/// `X = (x, y, z, w)`, weight **last** (`MATH.md` §1).
+///
+/// ```text
+/// Cartesian point (x/w, y/w, z/w) for w ≠ 0;   w = 0: a point at infinity
+/// λX is the same point for every λ ≠ 0
+/// ```
+///
+/// `Point` and [`Plane`] are distinct types although both wrap a `DVec4`:
+/// adding a point to a plane has no meaning, while the incidence `V·X`
+/// does. The invariant (finite, non-zero) is checked by every constructor.
+///
+/// ```
+/// use developable::Point;
+/// use glam::{DVec3, DVec4};
+/// let p = Point::from_weighted(DVec3::new(1.0, 2.0, 3.0), 2.0).unwrap();
+/// assert_eq!(p.homogeneous(), DVec4::new(2.0, 4.0, 6.0, 2.0));
+/// assert_eq!(p.to_cartesian(), Some(DVec3::new(1.0, 2.0, 3.0)));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Point(pub(crate) DVec4);
+
+impl Point {
+    /// The origin (0, 0, 0, 1).
+    pub const ORIGIN: Point = Point(DVec4::W);
+
+    /// A point from homogeneous coordinates; errors when they are zero or
+    /// not finite.
+    ///
+    /// ```
+    /// use developable::{Error, Point};
+    /// use glam::DVec4;
+    /// assert!(Point::try_from_homogeneous(DVec4::new(0.0, 0.0, 1.0, 0.0)).unwrap().is_at_infinity());
+    /// assert_eq!(Point::try_from_homogeneous(DVec4::ZERO), Err(Error::ZeroVector { index: 0 }));
+    /// ```
+    pub fn try_from_homogeneous(v: DVec4) -> Result<Point, Error> {
+        check_homogeneous(v, 0)?;
+        Ok(Point(v))
+    }
+
+    /// The point (x, y, z, 1) of a Cartesian point.
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::DVec3;
+    /// assert_eq!(Point::from_cartesian(DVec3::ZERO).unwrap(), Point::ORIGIN);
+    /// assert!(Point::from_cartesian(DVec3::new(f64::NAN, 0.0, 0.0)).is_err());
+    /// ```
+    pub fn from_cartesian(p: DVec3) -> Result<Point, Error> {
+        Point::try_from_homogeneous(p.extend(1.0))
+    }
+
+    /// The weighted point (ω·p, ω) of a Cartesian point p with weight ω
+    /// (the homogeneous form of a rational control point). ω = 0 gives the
+    /// zero vector unless p is infinite, and is an error.
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::DVec3;
+    /// let p = Point::from_weighted(DVec3::X, -0.5).unwrap();
+    /// assert_eq!(p.to_cartesian(), Some(DVec3::X));
+    /// assert!(Point::from_weighted(DVec3::X, 0.0).is_err());
+    /// ```
+    pub fn from_weighted(p: DVec3, weight: f64) -> Result<Point, Error> {
+        Point::try_from_homogeneous((p * weight).extend(weight))
+    }
+
+    /// The point at infinity (d, 0) in direction d.
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::DVec3;
+    /// let d = Point::at_infinity(DVec3::Z).unwrap();
+    /// assert!(d.is_at_infinity() && d.to_cartesian().is_none());
+    /// ```
+    pub fn at_infinity(direction: DVec3) -> Result<Point, Error> {
+        Point::try_from_homogeneous(direction.extend(0.0))
+    }
+
+    /// The homogeneous vector.
+    #[inline]
+    #[must_use]
+    pub fn homogeneous(self) -> DVec4 {
+        self.0
+    }
+
+    /// The weight w (last coordinate).
+    #[inline]
+    #[must_use]
+    pub fn weight(self) -> f64 {
+        self.0.w
+    }
+
+    /// Whether the point lies at infinity within the scale-free tolerance
+    /// `|w| ≤ τ·‖X‖` with τ = [`DEPENDENCE_TOLERANCE`].
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::DVec4;
+    /// assert!(!Point::ORIGIN.is_at_infinity());
+    /// assert!(Point::try_from_homogeneous(DVec4::new(1.0, 0.0, 0.0, 1e-15)).unwrap().is_at_infinity());
+    /// ```
+    #[must_use]
+    pub fn is_at_infinity(self) -> bool {
+        self.0.w.abs() <= DEPENDENCE_TOLERANCE * self.0.length()
+    }
+
+    /// The Cartesian point (x/w, y/w, z/w), or `None` at infinity
+    /// (see [`Point::is_at_infinity`]).
+    #[must_use]
+    pub fn to_cartesian(self) -> Option<DVec3> {
+        if self.is_at_infinity() {
+            return None;
+        }
+        let c = self.0.truncate() / self.0.w;
+        c.is_finite().then_some(c)
+    }
+
+    /// The same point with unit homogeneous vector `X/‖X‖`.
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::DVec3;
+    /// let p = Point::from_weighted(DVec3::new(3.0, 0.0, 4.0), 10.0).unwrap().normalized();
+    /// assert!((p.homogeneous().length() - 1.0).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn normalized(self) -> Point {
+        // A finite non-zero vector may still overflow `length`: rescale first.
+        let v = self.0 / self.0.abs().max_element();
+        Point(v / v.length())
+    }
+
+    /// The same point with weight 1, or `None` at infinity.
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::{DVec3, DVec4};
+    /// let p = Point::from_weighted(DVec3::ONE, 4.0).unwrap();
+    /// assert_eq!(p.with_unit_weight().unwrap().homogeneous(), DVec4::ONE);
+    /// ```
+    #[must_use]
+    pub fn with_unit_weight(self) -> Option<Point> {
+        self.to_cartesian().map(|c| Point(c.extend(1.0)))
+    }
+
+    /// The Euclidean distance of two finite points, `None` if either is at
+    /// infinity.
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::DVec3;
+    /// let a = Point::from_cartesian(DVec3::ZERO).unwrap();
+    /// let b = Point::from_weighted(DVec3::new(3.0, 4.0, 0.0), 7.0).unwrap();
+    /// assert_eq!(a.distance(b), Some(5.0));
+    /// ```
+    #[must_use]
+    pub fn distance(self, other: Point) -> Option<f64> {
+        Some(self.to_cartesian()?.distance(other.to_cartesian()?))
+    }
+
+    /// The common point of three planes, `None` if they share a line
+    /// (dual of [`Plane::through`]; see [`crate::wedge`]).
+    ///
+    /// ```
+    /// use developable::{Plane, Point};
+    /// let o = Point::meet(Plane::XY, Plane::YZ, Plane::ZX).unwrap();
+    /// assert_eq!(o.to_cartesian(), Some(glam::DVec3::ZERO));
+    /// ```
+    #[must_use]
+    pub fn meet(a: Plane, b: Plane, c: Plane) -> Option<Point> {
+        super::wedge(a, b, c)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constructors_validate() {
+        assert!(Point::try_from_homogeneous(DVec4::new(f64::INFINITY, 0.0, 0.0, 1.0)).is_err());
+        assert!(Point::from_weighted(DVec3::ONE, f64::NAN).is_err());
+        assert!(Point::at_infinity(DVec3::ZERO).is_err());
+        let huge = Point::try_from_homogeneous(DVec4::splat(1e300)).unwrap();
+        assert!(huge.normalized().homogeneous().is_finite());
+        let tiny = Point::try_from_homogeneous(DVec4::new(1.0, 1.0, 1.0, 1e-300)).unwrap();
+        assert!(tiny.to_cartesian().is_none());
+    }
+}

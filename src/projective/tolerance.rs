@@ -1,0 +1,97 @@
+//! Scale-free tolerances for homogeneous vectors.
+//!
+//! Homogeneous vectors are defined up to a factor, so every threshold in the
+//! crate compares a quantity with the product of the norms of the vectors it
+//! is built from. A test `|V·X| ≤ τ·‖V‖·‖X‖` means the same whatever the
+//! scale of V and X.
+
+use glam::DVec4;
+
+/// Default scale-free tolerance of incidence tests:
+///
+/// ```text
+/// V ∋ X   ⇔   |V·X| ≤ τ · ‖V‖ · ‖X‖,   τ = 1e-9
+/// ```
+///
+/// i.e. the angle between the vector X and the hyperplane V^⊥ of ℝ⁴ is at
+/// most about 1e-9 rad. It tolerates the rounding of long chains of
+/// evaluations on data of moderate size and is far below any geometric
+/// feature a CAD user models.
+///
+/// ```
+/// use developable::{INCIDENCE_TOLERANCE, Plane, Point};
+/// use glam::DVec3;
+/// let xy = Plane::XY;
+/// let near = Point::from_cartesian(DVec3::new(1.0, 2.0, 0.5 * INCIDENCE_TOLERANCE)).unwrap();
+/// assert!(xy.contains(near));
+/// ```
+pub const INCIDENCE_TOLERANCE: f64 = 1e-9;
+
+/// Scale-free tolerance below which a wedge (or cross) product of unit
+/// vectors counts as zero, i.e. the factors as linearly dependent:
+///
+/// ```text
+/// A, B, C dependent   ⇔   ‖A∧B∧C‖ ≤ τ · ‖A‖‖B‖‖C‖,   τ = 1e-12
+/// ```
+///
+/// Close to dependence the result of a wedge is dominated by rounding
+/// (its relative error is about ε/τ·… with ε = 2.2e-16), so `None` is the
+/// honest answer below this bound.
+///
+/// ```
+/// use developable::{DEPENDENCE_TOLERANCE, Plane, Point};
+/// use glam::DVec3;
+/// let a = Point::from_cartesian(DVec3::ZERO).unwrap();
+/// let b = Point::from_cartesian(DVec3::X).unwrap();
+/// let c = Point::from_cartesian(DVec3::new(2.0, 0.1 * DEPENDENCE_TOLERANCE, 0.0)).unwrap();
+/// assert!(Plane::through(a, b, c).is_none()); // collinear within the tolerance
+/// ```
+pub const DEPENDENCE_TOLERANCE: f64 = 1e-12;
+
+/// The scale-free distance of two homogeneous vectors as projective
+/// elements: the sine of the angle between the lines they span in ℝ⁴,
+///
+/// ```text
+/// d(A, B) = ‖Â − (Â·B̂) B̂‖,   Â = A/‖A‖, B̂ = B/‖B‖,
+/// ```
+///
+/// 0 when A = λB for some λ ≠ 0 (of either sign), 1 when A ⊥ B. Zero or
+/// non-finite input gives `f64::INFINITY`.
+///
+/// ```
+/// use developable::projective_distance;
+/// use glam::DVec4;
+/// let a = DVec4::new(1.0, 2.0, 3.0, 4.0);
+/// assert!(projective_distance(a, -2.5 * a) < 1e-15);
+/// assert!((projective_distance(DVec4::X, DVec4::Y) - 1.0).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn projective_distance(a: DVec4, b: DVec4) -> f64 {
+    let (la, lb) = (a.length(), b.length());
+    if !(la.is_finite() && lb.is_finite()) || la == 0.0 || lb == 0.0 {
+        return f64::INFINITY;
+    }
+    let (a, b) = (a / la, b / lb);
+    (a - a.dot(b) * b).length()
+}
+
+/// `|value| ≤ tol · scale`, robust to NaN (NaN is never negligible).
+#[inline]
+pub(crate) fn is_negligible(value: f64, scale: f64, tol: f64) -> bool {
+    value.abs() <= tol * scale
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn distance_is_projective() {
+        let a = DVec4::new(1.0, -2.0, 0.5, 3.0);
+        let b = DVec4::new(0.3, 1.0, 2.0, -1.0);
+        let d = projective_distance(a, b);
+        assert!((projective_distance(1e6 * a, -1e-6 * b) - d).abs() < 1e-14);
+        assert_eq!(projective_distance(DVec4::ZERO, b), f64::INFINITY);
+        assert!(!is_negligible(f64::NAN, 1.0, 1.0));
+    }
+}
