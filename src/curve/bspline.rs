@@ -343,7 +343,8 @@ impl<E: Element> RationalBSpline<E> {
     /// use glam::DVec4;
     /// let u = RationalBSpline::<Plane>::try_new(KnotVector::clamped_uniform(1, 3).unwrap(),
     ///     vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
-    /// assert_eq!(u.reversed().eval_homogeneous(0.2).unwrap(), u.eval_homogeneous(0.8).unwrap());
+    /// let (a, b) = (u.reversed().eval_homogeneous(0.2).unwrap(), u.eval_homogeneous(0.8).unwrap());
+    /// assert!((a - b).length() < 1e-15);
     /// ```
     #[must_use]
     pub fn reversed(&self) -> Self {

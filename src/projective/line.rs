@@ -60,7 +60,7 @@ impl Line {
     /// let a = Point::from_cartesian(DVec3::ZERO).unwrap();
     /// let b = Point::from_cartesian(DVec3::Z).unwrap();
     /// let z = Line::from_points(a, b).unwrap();
-    /// assert_eq!(z.direction(), DVec3::Z);
+    /// assert_eq!(z.direction().normalize(), DVec3::Z); // (d, m) is defined up to a factor
     /// assert!(Line::from_points(a, a).is_none());
     /// ```
     #[must_use]
@@ -279,10 +279,12 @@ impl Line {
     /// within the scale-free [`INCIDENCE_TOLERANCE`].
     #[must_use]
     pub fn coincides(self, other: Line) -> bool {
-        let (a, b) = (self.plucker(), other.plucker());
+        // sin∠ = ‖â − (â·b̂)·b̂‖, accurate near 0 (unlike √(1 − cos²)).
         let (na, nb) = (self.norm(), other.norm());
-        let dot: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum::<f64>() / (na * nb);
-        let sin2 = (1.0 - dot * dot).max(0.0);
+        let a = self.plucker().map(|x| x / na);
+        let b = other.plucker().map(|x| x / nb);
+        let dot: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+        let sin2: f64 = a.iter().zip(&b).map(|(x, y)| (x - dot * y).powi(2)).sum();
         sin2.sqrt() <= INCIDENCE_TOLERANCE
     }
 
