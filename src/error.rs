@@ -69,9 +69,9 @@ pub enum Error {
     /// The first or last span of a knot vector's domain is empty, so a
     /// control element would have no influence on the curve.
     EmptyEndSpan {
-        /// Index k of the empty span [u_k, u_{k+1}] (k = m or k = n).
+        /// Index k of the empty span `[u_k, u_{k+1}]` (k = m or k = n).
         index: usize,
-        /// The knot value u_k = u_{k+1}.
+        /// The knot value `u_k` = `u_{k+1}`.
         value: f64,
     },
     /// The parameter domain has zero length.

@@ -6,8 +6,8 @@ use std::marker::PhantomData;
 
 use glam::{DVec3, DVec4};
 
-use super::kernel::{MAX_DEGREE, bezier_derivatives, de_casteljau_steps};
-use super::{Level, RationalCurve, frames};
+use super::kernel::{MAX_DEGREE, bezier_derivatives, de_casteljau_steps, with_copy};
+use super::{RationalCurve, frames};
 use crate::error::check_homogeneous;
 use crate::{Element, Error, Plane, Point, Projectivity};
 
@@ -178,10 +178,10 @@ impl<E: Element> RationalBezier<E> {
     /// The blossom (polar form) `b(x₁, …, x_m)`, xᵣ = `arg(r)`.
     pub(crate) fn blossom(&self, arg: impl Fn(usize) -> f64) -> DVec4 {
         let n = self.control.len();
-        let mut pts = [DVec4::ZERO; MAX_DEGREE + 1];
-        pts[..n].copy_from_slice(&self.control);
-        de_casteljau_steps(&mut pts[..n], n - 1, arg);
-        pts[0]
+        with_copy(&self.control, |pts| {
+            de_casteljau_steps(pts, n - 1, arg);
+            pts[0]
+        })
     }
 
     /// The same curve traversed backwards, C̃(t) = C(1 − t).
@@ -292,21 +292,15 @@ impl<E: Element> RationalCurve for RationalBezier<E> {
         Ok(self.blossom(|_| t))
     }
 
-    fn level(&self, t: f64, r: usize) -> Result<Level, Error> {
+    fn level_into(&self, t: f64, r: usize, out: &mut [DVec4]) -> Result<usize, Error> {
         check_unit(t)?;
         let m = self.degree();
-        if r > m {
-            return Err(Error::Degree {
-                min: 0,
-                max: m,
-                found: r,
-            });
-        }
-        let n = m + 1;
-        let mut pts = [DVec4::ZERO; MAX_DEGREE + 1];
-        pts[..n].copy_from_slice(&self.control);
-        de_casteljau_steps(&mut pts[..n], r, |_| t);
-        Ok(Level::from_slice(&pts[..n - r]))
+        let len = super::check_level(m, r, out.len())?;
+        with_copy(&self.control, |pts| {
+            de_casteljau_steps(pts, r, |_| t);
+            out[..len].copy_from_slice(&pts[..len]);
+        });
+        Ok(len)
     }
 
     fn visit_bezier_pieces(&self, visit: &mut dyn FnMut(f64, f64, &[DVec4])) {

@@ -6,8 +6,8 @@ use std::marker::PhantomData;
 
 use glam::{DVec3, DVec4};
 
-use super::kernel::{MAX_DEGREE, Scratch, bspline_derivatives, de_boor_steps};
-use super::{KnotVector, Level, RationalBezier, RationalCurve, frames};
+use super::kernel::{MAX_DEGREE, Scratch, bspline_derivatives, de_boor_steps, with_copy};
+use super::{KnotVector, RationalBezier, RationalCurve, frames};
 use crate::error::check_homogeneous;
 use crate::{Element, Error, Plane, Point, Projectivity};
 
@@ -126,7 +126,7 @@ impl<E: Element> RationalBSpline<E> {
             .map(|v| crate::projective::wrap::<E>(*v)) // valid by the invariant
     }
 
-    /// The m + 1 control vectors D_{k−m} … D_k of span k.
+    /// The m + 1 control vectors `D_{k−m}` … `D_k` of span k.
     #[inline]
     fn local(&self, span: usize) -> &[DVec4] {
         let m = self.knots.degree();
@@ -136,10 +136,10 @@ impl<E: Element> RationalBSpline<E> {
     /// The blossom of the polynomial piece on span k, `b_k(x₁, …, x_m)`.
     fn blossom_on_span(&self, span: usize, arg: impl Fn(usize) -> f64) -> DVec4 {
         let m = self.knots.degree();
-        let mut pts: Scratch = [DVec4::ZERO; MAX_DEGREE + 1];
-        pts[..=m].copy_from_slice(self.local(span));
-        de_boor_steps(&mut pts[..=m], self.knots.knots(), span, m, arg);
-        pts[m]
+        with_copy(self.local(span), |pts| {
+            de_boor_steps(pts, self.knots.knots(), span, m, arg);
+            pts[m]
+        })
     }
 
     /// Inserts the knot t once (Boehm's algorithm):
@@ -303,8 +303,8 @@ impl<E: Element> RationalBSpline<E> {
     }
 
     /// The Bézier pieces of the curve (Bézier extraction): for every
-    /// non-empty span [u_k, u_{k+1}] the interval and the rational Bézier
-    /// curve equal to C on it, with local parameter s = (t − u_k)/(u_{k+1} − u_k).
+    /// non-empty span `[u_k, u_{k+1}]` the interval and the rational Bézier
+    /// curve equal to C on it, with local parameter s = (t − `u_k`)/(`u_{k+1}` − `u_k`).
     /// Errors when a piece has a zero control vector.
     ///
     /// ```
@@ -463,20 +463,15 @@ impl<E: Element> RationalCurve for RationalBSpline<E> {
         Ok(self.blossom_on_span(span, |_| t))
     }
 
-    fn level(&self, t: f64, r: usize) -> Result<Level, Error> {
+    fn level_into(&self, t: f64, r: usize, out: &mut [DVec4]) -> Result<usize, Error> {
         let span = self.knots.span(t)?;
         let m = self.knots.degree();
-        if r > m {
-            return Err(Error::Degree {
-                min: 0,
-                max: m,
-                found: r,
-            });
-        }
-        let mut pts: Scratch = [DVec4::ZERO; MAX_DEGREE + 1];
-        pts[..=m].copy_from_slice(self.local(span));
-        de_boor_steps(&mut pts[..=m], self.knots.knots(), span, r, |_| t);
-        Ok(Level::from_slice(&pts[r..=m]))
+        let len = super::check_level(m, r, out.len())?;
+        with_copy(self.local(span), |pts| {
+            de_boor_steps(pts, self.knots.knots(), span, r, |_| t);
+            out[..len].copy_from_slice(&pts[r..=m]);
+        });
+        Ok(len)
     }
 
     /// Per non-empty span [a, b]: Bézier points `b_k(a^{m−i}, bⁱ)`.

@@ -43,7 +43,7 @@ impl<E: Element> RationalBezier<E> {
     }
 
     /// The special osculating conic at the end Bₘ: control vectors
-    /// (2(m−1)/m)·B_{m−2}, B_{m−1}, B_m (the start conic of the reversed
+    /// (2(m−1)/m)·`B_{m−2}`, `B_{m−1}`, `B_m` (the start conic of the reversed
     /// curve, traversed forwards), with contact at its parameter 1.
     ///
     /// ```

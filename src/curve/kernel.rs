@@ -17,6 +17,27 @@ pub const MAX_DEGREE: usize = 32;
 /// Stack scratch space for one de Casteljau / de Boor pyramid.
 pub(crate) type Scratch = [DVec4; MAX_DEGREE + 1];
 
+/// Curves with at most this many control vectors per span (degree ≤ 7,
+/// the common case) work in a small stack buffer.
+const SMALL: usize = 8;
+
+/// Runs `f` on a stack copy of `src`, in a buffer sized for the common
+/// degrees when it fits (zeroing a full [`Scratch`] costs more than a
+/// cubic evaluation).
+#[inline]
+pub(crate) fn with_copy<R>(src: &[DVec4], f: impl FnOnce(&mut [DVec4]) -> R) -> R {
+    let n = src.len();
+    if n <= SMALL {
+        let mut buf = [DVec4::ZERO; SMALL];
+        buf[..n].copy_from_slice(src);
+        f(&mut buf[..n])
+    } else {
+        let mut buf: Scratch = [DVec4::ZERO; MAX_DEGREE + 1];
+        buf[..n].copy_from_slice(src);
+        f(&mut buf[..n])
+    }
+}
+
 /// The vectors of one intermediate step of the de Casteljau or de Boor
 /// algorithm: level r of a degree-m curve holds m − r + 1 vectors
 /// (`MATH.md` §2). Level m is the curve point; level m − 1 spans the
@@ -74,7 +95,7 @@ pub(crate) fn de_casteljau_steps(pts: &mut [DVec4], levels: usize, arg: impl Fn(
 }
 
 /// Runs `levels` steps of de Boor's algorithm in place on the local
-/// vectors `pts = [P_{k−p}, …, P_k]` of span k (u_k ≤ t < u_{k+1}),
+/// vectors `pts = [P_{k−p}, …, P_k]` of span k (`u_k` ≤ t < `u_{k+1}`),
 ///
 /// ```text
 /// P_jʳ = (1 − α)·P_{j−1}ʳ⁻¹ + α·P_jʳ⁻¹,   α = (xᵣ − u_i)/(u_{i+p+1−r} − u_i),   i = k − p + j
@@ -141,14 +162,19 @@ pub fn bernstein(degree: usize, i: usize, t: f64) -> f64 {
     binomial(degree, i) * t.powi(i as i32) * (1.0 - t).powi((degree - i) as i32)
 }
 
-/// The k-th forward difference Δᵏb₀ = Σᵢ (−1)^{k−i} C(k, i) bᵢ.
+/// The k-th forward difference Δᵏb₀ = Σᵢ (−1)^{k−i} C(k, i) bᵢ of
+/// b₀ … b_k (binomials by the exact recurrence C(k, i) = C(k, i−1)·(k−i+1)/i).
 #[inline]
 pub(crate) fn forward_difference(b: &[DVec4]) -> DVec4 {
     let k = b.len() - 1;
+    let mut c = 1.0;
     let mut sum = DVec4::ZERO;
     for (i, v) in b.iter().enumerate() {
-        let sign = if (k - i) % 2 == 0 { 1.0 } else { -1.0 };
-        sum += sign * binomial(k, i) * *v;
+        if i > 0 {
+            c = c * (k + 1 - i) as f64 / i as f64;
+        }
+        let sign = if (k - i).is_multiple_of(2) { 1.0 } else { -1.0 };
+        sum += (sign * c) * *v;
     }
     sum
 }
@@ -161,24 +187,25 @@ pub(crate) fn forward_difference(b: &[DVec4]) -> DVec4 {
 /// ```
 pub(crate) fn bezier_derivatives(control: &[DVec4], t: f64, out: &mut [DVec4]) {
     let m = control.len() - 1;
-    let mut pts = [DVec4::ZERO; MAX_DEGREE + 1];
-    pts[..=m].copy_from_slice(control);
     for o in out.iter_mut() {
         *o = DVec4::ZERO;
     }
-    let mut factor = [1.0; MAX_DEGREE + 1];
-    for j in 1..=m {
-        factor[j] = factor[j - 1] * (m + 1 - j) as f64;
-    }
-    for r in 0..=m {
-        if r > 0 {
-            de_casteljau_steps_once(&mut pts[..=m + 1 - r], t);
+    with_copy(control, |pts| {
+        // factor = m!/(m−j)!, built up as j grows (r falls).
+        let mut factor = [1.0; MAX_DEGREE + 1];
+        for j in 1..=m {
+            factor[j] = factor[j - 1] * (m + 1 - j) as f64;
         }
-        let j = m - r;
-        if j < out.len() {
-            out[j] = factor[j] * forward_difference(&pts[..=j]);
+        for r in 0..=m {
+            if r > 0 {
+                de_casteljau_steps_once(&mut pts[..=m + 1 - r], t);
+            }
+            let j = m - r;
+            if j < out.len() {
+                out[j] = factor[j] * forward_difference(&pts[..=j]);
+            }
         }
-    }
+    });
 }
 
 /// One de Casteljau step over `pts` (the level shrinks by one).
@@ -204,28 +231,28 @@ pub(crate) fn bspline_derivatives(
     out: &mut [DVec4],
 ) {
     let m = local.len() - 1;
-    let mut q = [DVec4::ZERO; MAX_DEGREE + 1];
-    q[..=m].copy_from_slice(local);
-    for (j, o) in out.iter_mut().enumerate() {
-        if j > m {
-            *o = DVec4::ZERO;
-            continue;
-        }
-        if j > 0 {
-            // Differences of order j, stored in q[j..=m] (global i = span − m + idx).
-            let p = m - j + 1; // degree of the previous level
-            for idx in (j..=m).rev() {
-                let i = span - m + idx;
-                let denom = knots[i + p] - knots[i];
-                q[idx] = p as f64 / denom * (q[idx] - q[idx - 1]);
+    with_copy(local, |q| {
+        for (j, o) in out.iter_mut().enumerate() {
+            if j > m {
+                *o = DVec4::ZERO;
+                continue;
             }
+            if j > 0 {
+                // Differences of order j, stored in q[j..=m] (global i = span − m + idx).
+                let p = m - j + 1; // degree of the previous level
+                for idx in (j..=m).rev() {
+                    let i = span - m + idx;
+                    let denom = knots[i + p] - knots[i];
+                    q[idx] = p as f64 / denom * (q[idx] - q[idx - 1]);
+                }
+            }
+            let deg = m - j;
+            *o = with_copy(&q[j..=m], |pts| {
+                de_boor_steps(pts, knots, span, deg, |_| t);
+                pts[deg]
+            });
         }
-        let mut pts = [DVec4::ZERO; MAX_DEGREE + 1];
-        let deg = m - j;
-        pts[..=deg].copy_from_slice(&q[j..=m]);
-        de_boor_steps(&mut pts[..=deg], knots, span, deg, |_| t);
-        *o = pts[deg];
-    }
+    });
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@ use crate::Error;
 
 use super::MAX_DEGREE;
 
-/// A validated knot vector u₀ ≤ u₁ ≤ … ≤ u_{n+m+1} of a B-spline of degree m
+/// A validated knot vector u₀ ≤ u₁ ≤ … ≤ `u_{n+m+1}` of a B-spline of degree m
 /// with n + 1 control elements (`MATH.md` §2; Piegl & Tiller, ch. 2).
 ///
 /// ```text
@@ -15,8 +15,8 @@ use super::MAX_DEGREE;
 /// non-decreasing, 1 ≤ m ≤ [`MAX_DEGREE`](crate::MAX_DEGREE), at least
 /// 2m + 2 knots; the first and last knot values occur at most m + 1 times,
 /// every other value at most m times (so that the curve is continuous);
-/// the first and last spans of the domain, [u_m, u_{m+1}] and
-/// [u_n, u_{n+1}], are non-empty (otherwise a control element would have
+/// the first and last spans of the domain, `[u_m, u_{m+1}]` and
+/// `[u_n, u_{n+1}]`, are non-empty (otherwise a control element would have
 /// no influence on the curve). Clamped (ends of multiplicity m + 1) and
 /// unclamped vectors are both allowed.
 ///
@@ -164,7 +164,7 @@ impl KnotVector {
         self.knots.len() - self.degree - 1
     }
 
-    /// The parameter domain [u_m, u_{n+1}].
+    /// The parameter domain `[u_m, u_{n+1}]`.
     #[must_use]
     pub fn domain(&self) -> (f64, f64) {
         let n = self.control_count() - 1;
@@ -220,7 +220,7 @@ impl KnotVector {
         }
     }
 
-    /// The span index k with u_k ≤ t < u_{k+1} and m ≤ k ≤ n; at the end of
+    /// The span index k with `u_k` ≤ t < `u_{k+1}` and m ≤ k ≤ n; at the end of
     /// the domain, the last span n. Errors for t outside the domain.
     /// Binary search, O(log n).
     ///
@@ -257,7 +257,7 @@ impl KnotVector {
         lo
     }
 
-    /// The m + 1 B-spline basis functions N_{k−m,m}(t), …, N_{k,m}(t) that
+    /// The m + 1 B-spline basis functions `N_{k−m,m}`(t), …, `N_{k,m}`(t) that
     /// do not vanish on span k, written into `out[..m+1]`; returns k.
     /// Cox–de Boor recursion in the triangular form of Piegl & Tiller A2.2:
     ///
@@ -301,7 +301,7 @@ impl KnotVector {
         Ok(k)
     }
 
-    /// A single basis function N_{i,m}(t) by the Cox–de Boor recursion
+    /// A single basis function `N_{i,m}`(t) by the Cox–de Boor recursion
     /// (0/0 := 0), independent of [`KnotVector::basis`] (for checks).
     /// At the right end of the domain the half-open convention is closed so
     /// that the basis sums to one there too. Errors for i > n or t outside
@@ -351,7 +351,7 @@ impl KnotVector {
     }
 
     /// The knot vector of the same curve on the reversed parameter,
-    /// u'ᵢ = a + b − u_{N−i} with [a, b] the domain.
+    /// u'ᵢ = a + b − `u_{N−i}` with [a, b] the domain.
     pub(crate) fn reversed(&self) -> KnotVector {
         let (a, b) = self.domain();
         let knots = self.knots.iter().rev().map(|&u| a + b - u).collect();

@@ -52,3 +52,23 @@ fn weighted_vectors(points: &[DVec3], weights: &[f64]) -> Result<Vec<DVec4>, Err
         })
         .collect()
 }
+
+/// Checks a level index r ≤ m and an output buffer for its m − r + 1
+/// vectors; returns that length.
+fn check_level(degree: usize, r: usize, buffer: usize) -> Result<usize, Error> {
+    if r > degree {
+        return Err(Error::Degree {
+            min: 0,
+            max: degree,
+            found: r,
+        });
+    }
+    let len = degree - r + 1;
+    if buffer < len {
+        return Err(Error::BufferLength {
+            expected: len,
+            found: buffer,
+        });
+    }
+    Ok(len)
+}

@@ -47,11 +47,10 @@ pub trait RationalCurve {
     /// the domain.
     fn derivatives_into(&self, t: f64, out: &mut [DVec4]) -> Result<(), Error>;
 
-    /// Level r (0 ≤ r ≤ m) of the de Casteljau / de Boor pyramid at t:
-    /// m − r + 1 vectors spanning, at r = m − 1, the tangent of a point
-    /// curve or the generator of a plane curve, and at r = m − 2 its
-    /// osculating plane or point of regression.
-    fn level(&self, t: f64, r: usize) -> Result<Level, Error>;
+    /// Writes level r (0 ≤ r ≤ m) of the de Casteljau / de Boor pyramid at
+    /// t into `out[..m − r + 1]` and returns that length (errors for
+    /// r > m or a short buffer). See [`RationalCurve::level`].
+    fn level_into(&self, t: f64, r: usize, out: &mut [DVec4]) -> Result<usize, Error>;
 
     /// Calls `visit(a, b, bezier)` for every non-empty span [a, b] of the
     /// domain with the span's Bézier control vectors (local parameter
@@ -138,13 +137,22 @@ pub trait RationalCurve {
         Ok(())
     }
 
+    /// Level r (0 ≤ r ≤ m) of the de Casteljau / de Boor pyramid at t:
+    /// m − r + 1 vectors spanning, at r = m − 1, the tangent of a point
+    /// curve or the generator of a plane curve, and at r = m − 2 its
+    /// osculating plane or point of regression.
+    fn level(&self, t: f64, r: usize) -> Result<Level, Error> {
+        let mut data = [DVec4::ZERO; super::MAX_DEGREE + 1];
+        let len = self.level_into(t, r, &mut data)?;
+        Ok(Level::from_slice(&data[..len]))
+    }
+
     /// The two vectors of the penultimate step (level m − 1): for points
     /// they span the tangent line, for planes the generator (`MATH.md` §2).
     fn penultimate(&self, t: f64) -> Result<[DVec4; 2], Error> {
-        let m = self.degree();
-        let level = self.level(t, m - 1)?;
-        let s = level.as_slice();
-        Ok([s[0], s[1]])
+        let mut out = [DVec4::ZERO; 2];
+        self.level_into(t, self.degree() - 1, &mut out)?;
+        Ok(out)
     }
 
     /// The three vectors of the antepenultimate step (level m − 2): for
@@ -159,9 +167,9 @@ pub trait RationalCurve {
                 found: m,
             });
         }
-        let level = self.level(t, m - 2)?;
-        let s = level.as_slice();
-        Ok([s[0], s[1], s[2]])
+        let mut out = [DVec4::ZERO; 3];
+        self.level_into(t, m - 2, &mut out)?;
+        Ok(out)
     }
 
     /// The frame element Fᵢ = Dᵢ + Dᵢ₊₁ of leg i, `None` when i is not a

@@ -65,8 +65,8 @@ fn deflate(c: &mut [f64]) -> usize {
     }
     while len > 1 && c[len - 1] == 0.0 {
         let m = (len - 1) as f64;
-        for i in 0..len - 1 {
-            c[i] *= m / (m - i as f64);
+        for (i, ci) in c.iter_mut().enumerate().take(len - 1) {
+            *ci *= m / (m - i as f64);
         }
         len -= 1;
     }
