@@ -163,7 +163,7 @@ pub fn bernstein(degree: usize, i: usize, t: f64) -> f64 {
 }
 
 /// The k-th forward difference Δᵏb₀ = Σᵢ (−1)^{k−i} C(k, i) bᵢ of
-/// b₀ … b_k (binomials by the exact recurrence C(k, i) = C(k, i−1)·(k−i+1)/i).
+/// b₀ … bₖ (binomials by the exact recurrence C(k, i) = C(k, i−1)·(k−i+1)/i).
 #[inline]
 pub(crate) fn forward_difference(b: &[DVec4]) -> DVec4 {
     let k = b.len() - 1;
