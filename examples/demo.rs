@@ -13,10 +13,17 @@
 //! 4. A dual B-spline developable: knot refinement, degree elevation and a
 //!    projective map leave the family of tangent planes unchanged.
 //! 5. The projective variation-diminishing property on both kinds.
+//! 6. Developables converted to rational (2m − 2, 1) tensor-product patches:
+//!    the tangent surface of the twisted cubic, a right circular cone, a
+//!    cylinder, the cylinder perturbed by 1e-9 and a dual B-spline; a table
+//!    of kind, degrees, the largest scale-free |K| and the largest distance
+//!    of sampled points from their tangent planes, and OBJ meshes written to
+//!    the folder given as the first argument (default `out/meshes`).
 
 use developable::{
-    BSplineCurve, BezierCurve, DualBSpline, DualBezier, Element, Error, KnotVector, PlaneCurve,
-    Point, PointCurve, Projectivity, RationalCurve, projective_distance,
+    BSplineCurve, BezierCurve, DevelopableKind, DualBSpline, DualBezier, Element, Error,
+    KnotVector, Plane, PlaneCurve, Point, PointCurve, Projectivity, RationalCurve, RationalSurface,
+    projective_distance,
 };
 use glam::{DMat4, DVec3, DVec4};
 
@@ -209,10 +216,262 @@ fn main() -> Result<(), Error> {
     }
     r.check("|U(t)·X| / (‖U‖‖X‖) at the roots", residual, 1e-14);
 
+    developables(&mut r, &cubic, &u)?;
+
     if r.failed > 0 {
         eprintln!("{} check(s) failed", r.failed);
         std::process::exit(1);
     }
     println!("all checks passed");
     Ok(())
+}
+
+/// One row of the developables table.
+struct Row {
+    name: &'static str,
+    kind: String,
+    degrees: (usize, usize),
+    max_k: f64,
+    max_dist: f64,
+}
+
+/// Samples a converted patch on a grid: the largest scale-free |K|·L²
+/// (away from the line of regression, where K is undefined) and the largest
+/// Euclidean distance of a surface point from its tangent plane U(t),
+/// divided by L (L: diagonal of the sampled points' bounding box).
+fn measure(
+    surface: &RationalSurface,
+    tangent_plane: &dyn Fn(f64) -> Result<Plane, Error>,
+    regression: &dyn Fn(f64) -> Option<glam::DVec3>,
+) -> Result<(f64, f64), Error> {
+    let (t0, t1) = surface.domain_t();
+    let n = 40;
+    let mut pts = Vec::new();
+    for i in 0..=n {
+        for j in 0..=10 {
+            let t = t0 + (t1 - t0) * i as f64 / n as f64;
+            let u = j as f64 / 10.0;
+            pts.push((t, u, surface.point(t, u)?));
+        }
+    }
+    let (lo, hi) = pts.iter().fold(
+        (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(p.2), hi.max(p.2)),
+    );
+    let size = (hi - lo).length();
+    let (mut max_k, mut max_dist) = (0.0_f64, 0.0_f64);
+    for &(t, u, p) in &pts {
+        let plane = tangent_plane(t)?;
+        let x = Point::from_cartesian(p)?;
+        max_dist = max_dist.max(plane.signed_distance(x).map_or(f64::INFINITY, f64::abs) / size);
+        let near_edge = regression(t).is_some_and(|r| (r - p).length() < 0.05 * size);
+        if !near_edge {
+            if let Ok(k) = surface.gaussian_curvature(t, u) {
+                max_k = max_k.max(k.abs() * size * size);
+            }
+        }
+    }
+    Ok((max_k, max_dist))
+}
+
+fn kind_name(kind: DevelopableKind) -> String {
+    match kind {
+        DevelopableKind::Cone(v) => match v.to_cartesian() {
+            Some(c) => format!("cone at ({:.3}, {:.3}, {:.3})", c.x, c.y, c.z),
+            None => "cone".into(),
+        },
+        DevelopableKind::Cylinder(d) => format!("cylinder ∥ ({:.3}, {:.3}, {:.3})", d.x, d.y, d.z),
+        k => k.name().into(),
+    }
+}
+
+fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> Result<(), Error> {
+    println!("6. developables converted to rational (2m − 2, 1) tensor-product patches");
+    let folder = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "out/meshes".to_string());
+    if let Err(e) = std::fs::create_dir_all(&folder) {
+        eprintln!("cannot create {folder}: {e}");
+        std::process::exit(1);
+    }
+    let pl = |a, b, c, d| Plane::from_equation(a, b, c, d);
+    let w = std::f64::consts::FRAC_1_SQRT_2;
+    let radius = 1.5;
+    // Tangent surface of the twisted cubic: its osculating planes, a dual cubic.
+    let tangent = DualBezier::try_new(vec![
+        DVec4::new(0.0, 0.0, -1.0, 0.0),
+        DVec4::new(0.0, 1.0, -1.0, 0.0),
+        DVec4::new(-1.0, 2.0, -1.0, 0.0),
+        DVec4::new(-3.0, 3.0, -1.0, 1.0),
+    ])?;
+    // Cone x² + y² = z²: tangent planes (cos θ, sin θ, −1, 0), θ ∈ [0, π/2],
+    // the dual of a quarter circle (weights 1, 1/√2, 1).
+    let cone = DualBezier::try_new(vec![
+        DVec4::new(1.0, 0.0, -1.0, 0.0),
+        DVec4::new(w, w, -w, 0.0),
+        DVec4::new(0.0, 1.0, -1.0, 0.0),
+    ])?;
+    // Cylinder x² + y² = R²: tangent planes (cos θ, sin θ, 0, −R).
+    let cylinder_planes = |eps: f64| {
+        vec![
+            DVec4::new(1.0, 0.0, 0.0, -radius),
+            DVec4::new(w, w, eps, -w * radius),
+            DVec4::new(0.0, 1.0, 0.0, -radius),
+        ]
+    };
+    let cylinder = DualBezier::try_new(cylinder_planes(0.0))?;
+    let perturbed = DualBezier::try_new(cylinder_planes(1e-9))?;
+    let cases: Vec<(&'static str, &dyn PlaneCurveView, Plane, Plane)> = vec![
+        (
+            "twisted cubic",
+            &tangent,
+            pl(1.0, 0.0, 0.0, 1.0)?,
+            pl(1.0, 0.0, 0.0, -2.0)?,
+        ),
+        (
+            "cone",
+            &cone,
+            pl(0.0, 0.0, 1.0, -0.5)?,
+            pl(0.0, 0.0, 1.0, -2.0)?,
+        ),
+        ("cylinder", &cylinder, Plane::XY, pl(0.0, 0.0, 1.0, -1.0)?),
+        (
+            "cylinder + 1e-9",
+            &perturbed,
+            Plane::XY,
+            pl(0.0, 0.0, 1.0, -1.0)?,
+        ),
+        (
+            "dual B-spline",
+            bspline,
+            pl(0.0, 0.0, 1.0, 0.5)?,
+            pl(0.0, 0.0, 1.0, -0.5)?,
+        ),
+    ];
+    let mut rows = Vec::new();
+    for (name, dual, alpha, beta) in cases {
+        let surface = dual.convert(alpha, beta)?;
+        let (max_k, max_dist) = measure(&surface, &|t| dual.plane(t), &|t| {
+            dual.regression(t).and_then(|p| p.to_cartesian())
+        })?;
+        let mesh = surface.tessellate(60, 8)?;
+        let path = format!("{folder}/{}.obj", name.replace([' ', '+', '-'], "_"));
+        let written = std::fs::File::create(&path).and_then(|mut f| mesh.write_obj(&mut f));
+        if let Err(e) = written {
+            eprintln!("cannot write {path}: {e}");
+            std::process::exit(1);
+        }
+        rows.push(Row {
+            name,
+            kind: kind_name(dual.kind()),
+            degrees: surface.degrees(),
+            max_k,
+            max_dist,
+        });
+    }
+    println!(
+        "  {:<16} {:<40} {:>7} {:>14} {:>16}",
+        "surface", "kind", "degree", "max |K|·L²", "max dist / L"
+    );
+    for row in &rows {
+        println!(
+            "  {:<16} {:<40} {:>7} {:>14.2e} {:>16.2e}",
+            row.name,
+            row.kind,
+            format!("({}, {})", row.degrees.0, row.degrees.1),
+            row.max_k,
+            row.max_dist
+        );
+    }
+    for row in &rows {
+        r.check(&format!("{}: scale-free |K|", row.name), row.max_k, 1e-9);
+        r.check(
+            &format!("{}: distance from tangent planes", row.name),
+            row.max_dist,
+            1e-13,
+        );
+    }
+    // The tangent surface contains the cubic's tangents c(t) + s·c′(t).
+    let surface = tangent.to_tensor_product(pl(1.0, 0.0, 0.0, 1.0)?, pl(1.0, 0.0, 0.0, -2.0)?)?;
+    let mut off = 0.0_f64;
+    for i in 0..=20 {
+        let t = i as f64 / 20.0;
+        let [c, d, _, _] = cubic.cartesian_derivatives(t)?;
+        let g = dual_generator_line(&tangent, t)?;
+        for j in 0..=4 {
+            let x = surface.point(t, j as f64 / 4.0)?;
+            let p = Point::from_cartesian(x)?;
+            off = off.max(if g.contains(p) { 0.0 } else { 1.0 });
+            // Distance of x from the tangent line of c at t.
+            let dist = (x - c).cross(d).length() / d.length();
+            off = off.max(dist);
+        }
+    }
+    r.check(
+        "twisted cubic patch lies on the tangents c + s·c′",
+        off,
+        1e-13,
+    );
+    // Points of the cone and cylinder patches satisfy their equations.
+    let (mut on_cone, mut on_cyl) = (0.0_f64, 0.0_f64);
+    let cone_s = cone.to_tensor_product(pl(0.0, 0.0, 1.0, -0.5)?, pl(0.0, 0.0, 1.0, -2.0)?)?;
+    let cyl_s = cylinder.to_tensor_product(Plane::XY, pl(0.0, 0.0, 1.0, -1.0)?)?;
+    let mut mean = 0.0_f64;
+    for i in 0..=20 {
+        for j in 0..=4 {
+            let (t, u) = (i as f64 / 20.0, j as f64 / 4.0);
+            let p = cone_s.point(t, u)?;
+            on_cone = on_cone.max(((p.x * p.x + p.y * p.y).sqrt() - p.z.abs()).abs());
+            let q = cyl_s.point(t, u)?;
+            on_cyl = on_cyl.max(((q.x * q.x + q.y * q.y).sqrt() - radius).abs());
+            mean = mean.max((cyl_s.mean_curvature(t, u)?.abs() - 0.5 / radius).abs());
+        }
+    }
+    r.check("cone patch on x² + y² = z²", on_cone, 1e-14);
+    r.check("cylinder patch on x² + y² = R²", on_cyl, 1e-14);
+    r.check("cylinder mean curvature |H| − 1/(2R)", mean, 1e-13);
+    println!("  OBJ meshes written to {folder}/");
+    Ok(())
+}
+
+fn dual_generator_line(u: &DualBezier, t: f64) -> Result<developable::Line, Error> {
+    u.generator(t)
+}
+
+/// What the table needs of a dual Bézier or B-spline developable.
+trait PlaneCurveView {
+    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error>;
+    fn plane(&self, t: f64) -> Result<Plane, Error>;
+    fn regression(&self, t: f64) -> Option<Point>;
+    fn kind(&self) -> DevelopableKind;
+}
+
+impl PlaneCurveView for DualBezier {
+    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
+        self.to_tensor_product(alpha, beta)
+    }
+    fn plane(&self, t: f64) -> Result<Plane, Error> {
+        self.tangent_plane(t)
+    }
+    fn regression(&self, t: f64) -> Option<Point> {
+        self.regression_point(t).ok()
+    }
+    fn kind(&self) -> DevelopableKind {
+        self.classify().kind
+    }
+}
+
+impl PlaneCurveView for DualBSpline {
+    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
+        self.to_tensor_product(alpha, beta)
+    }
+    fn plane(&self, t: f64) -> Result<Plane, Error> {
+        self.tangent_plane(t)
+    }
+    fn regression(&self, t: f64) -> Option<Point> {
+        self.regression_point(t).ok()
+    }
+    fn kind(&self) -> DevelopableKind {
+        self.classify().kind
+    }
 }

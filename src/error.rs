@@ -130,12 +130,104 @@ pub enum Error {
         /// The parameter.
         t: f64,
     },
+    /// An element of the input is degenerate for this construction (a plane
+    /// at infinity has no bisector, a reference point lies on a control
+    /// plane, …).
+    DegenerateElement {
+        /// What is wrong with it.
+        what: &'static str,
+        /// Index of the element.
+        index: usize,
+    },
+    /// The two reference planes α and β of a conversion coincide.
+    CoincidentReferencePlanes,
+    /// A reference plane contains the generator at t, so its row of the
+    /// tensor-product net has a base point (a zero vector) there.
+    ReferenceContainsGenerator {
+        /// The parameter of the generator.
+        t: f64,
+        /// 0 for α (u = 0), 1 for β (u = 1).
+        plane: usize,
+    },
+    /// Both reference planes contain the generator at t (α ∩ β is a
+    /// generator of the surface).
+    SharedGenerator {
+        /// The parameter of the generator.
+        t: f64,
+    },
+    /// The section with a reference plane passes through infinity at t,
+    /// so the patch between α and β is not finite.
+    PatchAtInfinity {
+        /// The parameter where the row's weight vanishes.
+        t: f64,
+        /// 0 for α (u = 0), 1 for β (u = 1).
+        plane: usize,
+    },
+    /// An interior knot of multiplicity m of a dual B-spline of degree m:
+    /// the tangent planes are continuous there but the generator jumps, so
+    /// the curve must be split there before conversion.
+    GeneratorJump {
+        /// The knot value.
+        knot: f64,
+    },
     /// Two buffers that must have equal lengths do not.
     BufferLength {
         /// Length required.
         expected: usize,
         /// Length given.
         found: usize,
+    },
+    /// A parameter of a surface lies outside its domain (or is NaN).
+    SurfaceParameterOutOfDomain {
+        /// Which parameter: `"t"` or `"u"`.
+        parameter: &'static str,
+        /// The parameter's value.
+        value: f64,
+        /// Start of that parameter's domain.
+        start: f64,
+        /// End of that parameter's domain.
+        end: f64,
+    },
+    /// The surface is degenerate at (t, u), so the requested object is
+    /// undefined (a point at infinity, a normal where `S_t × S_u` vanishes).
+    SurfaceDegenerate {
+        /// What could not be formed.
+        what: &'static str,
+        /// The first parameter.
+        t: f64,
+        /// The second parameter.
+        u: f64,
+    },
+    /// A control point of a surface net has a NaN or infinite coordinate.
+    ControlPointNonFinite {
+        /// Its index in the t-direction.
+        i: usize,
+        /// Its index in the u-direction.
+        j: usize,
+        /// The offending value.
+        value: f64,
+    },
+    /// A control point of a surface net is the zero vector (no point).
+    ControlPointZero {
+        /// Its index in the t-direction.
+        i: usize,
+        /// Its index in the u-direction.
+        j: usize,
+    },
+    /// Two curves that must share their parameter domain do not.
+    DomainMismatch {
+        /// The domain of the first curve.
+        first: (f64, f64),
+        /// The domain of the second curve.
+        second: (f64, f64),
+    },
+    /// A requested tessellation has more vertices than `u32` indices can
+    /// address, or than memory can hold.
+    MeshTooLarge {
+        /// Intervals in t.
+        nt: usize,
+        /// Intervals in u.
+        nu: usize,
     },
 }
 
@@ -199,8 +291,55 @@ impl fmt::Display for Error {
                 write!(f, "singular matrix (scale-free determinant {scaled_det:e})")
             }
             Error::BasePoint { t } => write!(f, "the curve has a base point at t = {t}"),
+            Error::DegenerateElement { what, index } => {
+                write!(f, "element {index} is degenerate: {what}")
+            }
+            Error::CoincidentReferencePlanes => write!(f, "the reference planes coincide"),
+            Error::ReferenceContainsGenerator { t, plane } => write!(
+                f,
+                "reference plane {} contains the generator at t = {t} (a base point)",
+                ["alpha", "beta"][(*plane).min(1)]
+            ),
+            Error::SharedGenerator { t } => {
+                write!(f, "both reference planes contain the generator at t = {t}")
+            }
+            Error::PatchAtInfinity { t, plane } => write!(
+                f,
+                "the section with reference plane {} reaches infinity at t = {t}",
+                ["alpha", "beta"][(*plane).min(1)]
+            ),
+            Error::GeneratorJump { knot } => write!(
+                f,
+                "knot {knot} has multiplicity equal to the degree: the generator jumps there (split the curve first)"
+            ),
             Error::BufferLength { expected, found } => {
                 write!(f, "buffer of length {found}, expected {expected}")
+            }
+            Error::SurfaceParameterOutOfDomain {
+                parameter,
+                value,
+                start,
+                end,
+            } => write!(
+                f,
+                "surface parameter {parameter} = {value} outside its domain [{start}, {end}]"
+            ),
+            Error::SurfaceDegenerate { what, t, u } => {
+                write!(f, "degenerate surface at (t, u) = ({t}, {u}): no {what}")
+            }
+            Error::ControlPointNonFinite { i, j, value } => {
+                write!(f, "non-finite value {value} in control point ({i}, {j})")
+            }
+            Error::ControlPointZero { i, j } => {
+                write!(f, "control point ({i}, {j}) is the zero vector")
+            }
+            Error::DomainMismatch { first, second } => write!(
+                f,
+                "the domains [{}, {}] and [{}, {}] differ",
+                first.0, first.1, second.0, second.1
+            ),
+            Error::MeshTooLarge { nt, nu } => {
+                write!(f, "a tessellation with {nt} × {nu} intervals is too large")
             }
         }
     }

@@ -46,15 +46,22 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 mod curve;
+mod developable;
 mod error;
 mod projective;
+mod surface;
 
 pub use curve::{
     BSplineCurve, BezierCurve, DualBSpline, DualBezier, KnotVector, Level, MAX_DEGREE, PlaneCurve,
     PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
+};
+pub use developable::{
+    CLASSIFICATION_TOLERANCE, Classification, Continuity, DevelopableKind, FrameChoice,
+    default_frame_planes, geometric_continuity, two_view_traces,
 };
 pub use error::Error;
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
     projective_distance, wedge,
 };
+pub use surface::{CartesianPartials, Mesh, RationalSurface, developability_defect};

@@ -30,9 +30,36 @@ use crate::{Element, Error, Plane, Point, Projectivity};
 /// assert_eq!(h.homogeneous(), DVec4::new(0.5, 0.5, 0.0, 0.0));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "RawBezier", into = "RawBezier", bound = "")
+)]
 pub struct RationalBezier<E: Element> {
     control: Vec<DVec4>,
     kind: PhantomData<E>,
+}
+
+/// The serialized form of a [`RationalBezier`]: its control vectors.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct RawBezier {
+    control: Vec<DVec4>,
+}
+
+#[cfg(feature = "serde")]
+impl<E: Element> TryFrom<RawBezier> for RationalBezier<E> {
+    type Error = Error;
+    fn try_from(r: RawBezier) -> Result<Self, Error> {
+        RationalBezier::try_new(r.control)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<E: Element> From<RationalBezier<E>> for RawBezier {
+    fn from(c: RationalBezier<E>) -> RawBezier {
+        RawBezier { control: c.control }
+    }
 }
 
 /// A rational Bézier curve of points.

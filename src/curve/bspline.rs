@@ -31,10 +31,41 @@ use crate::{Element, Error, Plane, Point, Projectivity};
 /// assert_eq!(c.eval(1.0).unwrap().to_cartesian(), Some(DVec3::Y));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "RawBSpline", into = "RawBSpline", bound = "")
+)]
 pub struct RationalBSpline<E: Element> {
     knots: KnotVector,
     control: Vec<DVec4>,
     kind: PhantomData<E>,
+}
+
+/// The serialized form of a [`RationalBSpline`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct RawBSpline {
+    knots: KnotVector,
+    control: Vec<DVec4>,
+}
+
+#[cfg(feature = "serde")]
+impl<E: Element> TryFrom<RawBSpline> for RationalBSpline<E> {
+    type Error = Error;
+    fn try_from(r: RawBSpline) -> Result<Self, Error> {
+        RationalBSpline::try_new(r.knots, r.control)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<E: Element> From<RationalBSpline<E>> for RawBSpline {
+    fn from(c: RationalBSpline<E>) -> RawBSpline {
+        RawBSpline {
+            knots: c.knots,
+            control: c.control,
+        }
+    }
 }
 
 /// A rational B-spline curve of points (a NURBS curve).
@@ -111,6 +142,40 @@ impl<E: Element> RationalBSpline<E> {
             control: curve.control_vectors().to_vec(),
             kind: PhantomData,
         }
+    }
+
+    /// The B-spline over `knots` whose pieces are the given Bézier curves,
+    /// one per non-empty span of `knots` in order (each on its span with
+    /// local parameter s = (t − a)/(b − a)). The control vectors are blossom
+    /// values of the pieces (de Boor–Fix / blossoming principle),
+    ///
+    /// ```text
+    /// Dᵢ = b_j((v_{i+1} − a_j)/h_j, …, (v_{i+p} − a_j)/h_j)   for a non-empty span j of the support of Dᵢ
+    /// ```
+    ///
+    /// so the result reproduces the pieces exactly when they join with the
+    /// continuity C^{p−μ} that the knot multiplicities μ allow (otherwise
+    /// it is the B-spline sharing their blossoms on one side). Errors on a
+    /// count or degree mismatch.
+    ///
+    /// ```
+    /// use developable::{KnotVector, Point, RationalBSpline, RationalCurve};
+    /// use glam::DVec3;
+    /// let c = RationalBSpline::<Point>::from_weighted(KnotVector::clamped_uniform(3, 6).unwrap(),
+    ///     &[DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z, DVec3::ONE, DVec3::NEG_X], &[1.0, 2.0, 1.0, 0.5, 1.0, 1.0]).unwrap();
+    /// let pieces: Vec<_> = c.bezier_segments().unwrap().into_iter().map(|(_, _, b)| b).collect();
+    /// let d = RationalBSpline::from_bezier_pieces(c.knots().clone(), &pieces).unwrap();
+    /// for (x, y) in c.control_vectors().iter().zip(d.control_vectors()) {
+    ///     assert!((*x - *y).length() < 1e-14);
+    /// }
+    /// ```
+    pub fn from_bezier_pieces(
+        knots: KnotVector,
+        pieces: &[RationalBezier<E>],
+    ) -> Result<Self, Error> {
+        let raw: Vec<&[DVec4]> = pieces.iter().map(|b| b.control_vectors()).collect();
+        let control = assemble_pieces(&knots, &raw)?;
+        Self::try_new(knots, control)
     }
 
     /// The knot vector.
@@ -503,4 +568,58 @@ impl RationalBSpline<Point> {
     ) -> Result<Self, Error> {
         Self::try_new(knots, super::weighted_vectors(points, weights)?)
     }
+}
+
+/// The control vectors of the B-spline over `knots` whose pieces on the
+/// non-empty spans are the Bézier curves with the given raw control
+/// vectors (see [`RationalBSpline::from_bezier_pieces`]); the vectors may
+/// be zero (no validation).
+pub(crate) fn assemble_pieces(
+    knots: &KnotVector,
+    pieces: &[&[DVec4]],
+) -> Result<Vec<DVec4>, Error> {
+    let v = knots.knots();
+    let p = knots.degree();
+    let count = knots.control_count();
+    // Index of the piece of every span j (None for empty spans).
+    let mut piece_of = vec![None; count];
+    let mut next = 0;
+    for (j, slot) in piece_of.iter_mut().enumerate().skip(p) {
+        if v[j] < v[j + 1] {
+            *slot = Some(next);
+            next += 1;
+        }
+    }
+    if next != pieces.len() {
+        return Err(Error::Count {
+            what: "Bézier pieces (one per non-empty span)",
+            expected: next,
+            found: pieces.len(),
+        });
+    }
+    if let Some(bad) = pieces.iter().find(|b| b.len() != p + 1) {
+        return Err(Error::Degree {
+            min: p,
+            max: p,
+            found: bad.len().saturating_sub(1),
+        });
+    }
+    let mut control = Vec::with_capacity(count);
+    for i in 0..count {
+        let lo = i.max(p);
+        let hi = (i + p).min(count - 1);
+        let Some((j, k)) = (lo..=hi).find_map(|j| piece_of[j].map(|k| (j, k))) else {
+            return Err(Error::EmptyDomain {
+                start: v[lo],
+                end: v[hi + 1],
+            });
+        };
+        let (a, h) = (v[j], v[j + 1] - v[j]);
+        let args = &v[i + 1..=i + p];
+        control.push(with_copy(pieces[k], |pts| {
+            super::kernel::de_casteljau_steps(pts, p, |r| (args[r - 1] - a) / h);
+            pts[0]
+        }));
+    }
+    Ok(control)
 }

@@ -29,9 +29,40 @@ use super::MAX_DEGREE;
 /// assert!(u.is_clamped());
 /// ```
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "RawKnots", into = "RawKnots")
+)]
 pub struct KnotVector {
     knots: Vec<f64>,
     degree: usize,
+}
+
+/// The serialized form of a [`KnotVector`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct RawKnots {
+    degree: usize,
+    knots: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<RawKnots> for KnotVector {
+    type Error = Error;
+    fn try_from(r: RawKnots) -> Result<Self, Error> {
+        KnotVector::try_new(r.knots, r.degree)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<KnotVector> for RawKnots {
+    fn from(k: KnotVector) -> RawKnots {
+        RawKnots {
+            degree: k.degree,
+            knots: k.knots,
+        }
+    }
 }
 
 impl KnotVector {

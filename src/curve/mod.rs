@@ -27,6 +27,12 @@ pub use plane_curve::PlaneCurve;
 pub use point_curve::PointCurve;
 pub use rational_curve::RationalCurve;
 
+pub(crate) use bspline::assemble_pieces;
+pub(crate) use kernel::binomial;
+pub(crate) use kernel::{bspline_derivatives, de_boor_steps, with_copy};
+pub(crate) use point_curve::cartesian_from_homogeneous;
+pub(crate) use roots::bernstein_roots;
+
 use glam::{DVec3, DVec4};
 
 use crate::Error;

@@ -4,6 +4,7 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 use super::RationalCurve;
+use crate::developable::{CLASSIFICATION_TOLERANCE, Classification};
 use crate::{Error, Line, Plane, Point, wedge};
 
 /// The envelope geometry of a rational curve of planes U(t), i.e. of a
@@ -58,6 +59,60 @@ pub trait PlaneCurve: RationalCurve<Element = Plane> {
         };
         let p = |v| Plane::try_from_homogeneous(v).map_err(|_| deg());
         wedge(p(a)?, p(b)?, p(c)?).ok_or_else(deg)
+    }
+
+    /// The kind of developable (plane, pencil, cone, cylinder, tangent
+    /// surface) with the default [`CLASSIFICATION_TOLERANCE`]; see
+    /// [`Classification`] for the scale-free measure.
+    ///
+    /// ```
+    /// use developable::{DevelopableKind, DualBezier, PlaneCurve};
+    /// use glam::{DVec3, DVec4};
+    /// // Three tangent planes of the cylinder x² + y² = 1.
+    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.0, -1.0),
+    ///     DVec4::new(1.0, 1.0, 0.0, -1.0), DVec4::new(0.0, 1.0, 0.0, -1.0)]).unwrap();
+    /// match u.classify().kind {
+    ///     DevelopableKind::Cylinder(d) => assert!(d.cross(DVec3::Z).length() < 1e-15),
+    ///     k => panic!("{k:?}"),
+    /// }
+    /// ```
+    fn classify(&self) -> Classification {
+        crate::developable::classify(self, CLASSIFICATION_TOLERANCE)
+    }
+
+    /// [`PlaneCurve::classify`] with a caller's tolerance on the singular
+    /// value ratios σₖ/σ₁.
+    fn classify_within(&self, tol: f64) -> Classification {
+        crate::developable::classify(self, tol)
+    }
+
+    /// The convexity criterion of §4: the part of the surface between the
+    /// half-spaces bounded by α and β is convex if the control planes, the
+    /// frame planes, α and β support a convex polyhedron Π in which every
+    /// line Dᵢ* ∩ Dᵢ₊₁* contains an edge. Implemented on the normalized
+    /// control vectors (so that every frame plane Fᵢ* = Dᵢ* + Dᵢ₊₁* is a
+    /// support plane once its two control planes are): for an orientation
+    /// of all control planes and of α and β, each line Dᵢ* ∩ Dᵢ₊₁* must keep
+    /// a segment of positive length inside all other half-spaces, bounded
+    /// by α at one end and β at the other (the edge crosses the strip).
+    /// Sufficient, not necessary; `false` also for degenerate input (a line
+    /// Dᵢ* ∩ Dᵢ₊₁* at infinity).
+    ///
+    /// ```
+    /// use developable::{DualBezier, FrameChoice, Plane, PlaneCurve, Point};
+    /// use glam::DVec3;
+    /// // A convex tent of three planes through the x-axis direction … between y = 0 and y = 1.
+    /// let pl = |a, b, c, d| Plane::from_equation(a, b, c, d).unwrap();
+    /// let planes = [pl(1.0, 0.0, 1.0, -1.0), pl(0.2, 0.0, 1.0, -1.2), pl(-1.0, 0.0, 1.0, -1.0)];
+    /// let inside = Point::from_cartesian(DVec3::new(0.0, 0.5, 0.0)).unwrap();
+    /// let convex = DualBezier::with_default_frames(&planes, &FrameChoice::Convex { inside }).unwrap();
+    /// let (alpha, beta) = (Plane::ZX, pl(0.0, 1.0, 0.0, -1.0));
+    /// assert!(convex.satisfies_convexity_criterion(alpha, beta));
+    /// let other = DualBezier::with_default_frames(&planes, &FrameChoice::Signs(vec![false, true])).unwrap();
+    /// assert!(!other.satisfies_convexity_criterion(alpha, beta));
+    /// ```
+    fn satisfies_convexity_criterion(&self, alpha: Plane, beta: Plane) -> bool {
+        crate::developable::convexity_criterion(self.control_vectors(), alpha, beta)
     }
 }
 

@@ -188,6 +188,32 @@ pub trait RationalCurve {
         Self::Element::try_from_vector(f).ok()
     }
 
+    /// The first two control elements C₀, C₁ of a curve that continues
+    /// this one with G¹ contact at its end (for planes: a developable
+    /// joined along the last generator, `MATH.md` §3):
+    ///
+    /// ```text
+    /// C₀ = Aₘ,   C₁ = Aₘ + ρ·(Aₘ − Aₘ₋₁),   ρ > 0
+    /// ```
+    ///
+    /// with Aₘ₋₁, Aₘ the penultimate de Casteljau / de Boor vectors at the
+    /// end (the last two control vectors of a clamped curve). ρ = m/m′ for
+    /// degrees m, m′ and equal parameter lengths makes the join C¹. Errors
+    /// for ρ ≤ 0 or not finite.
+    ///
+    /// ```
+    /// use developable::{DualBezier, PlaneCurve, RationalCurve};
+    /// use glam::DVec4;
+    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0),
+    ///     DVec4::new(0.3, 1.0, 0.0, -1.0), DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
+    /// let [c0, c1] = u.g1_continuation(1.0).unwrap();
+    /// let v = DualBezier::try_new(vec![c0.homogeneous(), c1.homogeneous(), DVec4::Z]).unwrap();
+    /// assert!(u.generator(1.0).unwrap().coincides(v.generator(0.0).unwrap()));
+    /// ```
+    fn g1_continuation(&self, ratio: f64) -> Result<[Self::Element; 2], Error> {
+        crate::developable::g1_continuation(self, ratio)
+    }
+
     /// The number of sign changes of `H·D₀, …, H·Dₙ` for a dual element H
     /// (a plane for a point curve, a point for a plane curve), skipping
     /// values with `|H·Dᵢ| ≤ τ·‖H‖‖Dᵢ‖`, τ = [`DEPENDENCE_TOLERANCE`].

@@ -32,9 +32,43 @@ use super::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE, Plane, Point, Projectivit
 /// assert!(a.coincides(b));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "LineCoordinates", into = "LineCoordinates")
+)]
 pub struct Line {
     direction: DVec3,
     moment: DVec3,
+}
+
+/// The serialized form of a [`Line`]: its Plücker coordinates.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct LineCoordinates {
+    direction: DVec3,
+    moment: DVec3,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<LineCoordinates> for Line {
+    type Error = crate::Error;
+    fn try_from(c: LineCoordinates) -> Result<Line, crate::Error> {
+        Line::from_plucker(c.direction, c.moment).ok_or(crate::Error::Degenerate {
+            what: "line (zero, non-finite or off the Klein quadric)",
+            t: 0.0,
+        })
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Line> for LineCoordinates {
+    fn from(l: Line) -> LineCoordinates {
+        LineCoordinates {
+            direction: l.direction,
+            moment: l.moment,
+        }
+    }
 }
 
 /// The join of (d, m) with (x, w): the 4-vector (d × x + w·m, −m·x).

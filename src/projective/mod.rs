@@ -20,6 +20,7 @@ pub use tolerance::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE, projective_distan
 pub use wedge::wedge;
 
 pub(crate) use tolerance::is_negligible;
+pub(crate) use wedge::wedge_vectors;
 
 /// Wraps a vector known to be finite and non-zero (a curve's control vector).
 pub(crate) fn wrap<E: Element>(v: glam::DVec4) -> E {

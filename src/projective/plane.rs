@@ -24,7 +24,27 @@ use crate::error::check_homogeneous;
 /// assert!(h.contains(Point::from_cartesian(DVec3::new(5.0, -1.0, 2.0)).unwrap()));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "DVec4", into = "DVec4")
+)]
 pub struct Plane(pub(crate) DVec4);
+
+impl TryFrom<DVec4> for Plane {
+    type Error = Error;
+
+    /// Validates a homogeneous vector (finite, non-zero).
+    fn try_from(v: DVec4) -> Result<Self, Error> {
+        Plane::try_from_homogeneous(v)
+    }
+}
+
+impl From<Plane> for DVec4 {
+    fn from(x: Plane) -> DVec4 {
+        x.0
+    }
+}
 
 impl Plane {
     /// The plane z = 0.

@@ -26,7 +26,27 @@ use crate::error::check_homogeneous;
 /// assert_eq!(p.to_cartesian(), Some(DVec3::new(1.0, 2.0, 3.0)));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "DVec4", into = "DVec4")
+)]
 pub struct Point(pub(crate) DVec4);
+
+impl TryFrom<DVec4> for Point {
+    type Error = Error;
+
+    /// Validates a homogeneous vector (finite, non-zero).
+    fn try_from(v: DVec4) -> Result<Self, Error> {
+        Point::try_from_homogeneous(v)
+    }
+}
+
+impl From<Point> for DVec4 {
+    fn from(x: Point) -> DVec4 {
+        x.0
+    }
+}
 
 impl Point {
     /// The origin (0, 0, 0, 1).

@@ -23,9 +23,28 @@ use crate::Error;
 /// assert!(map.apply_plane(Plane::XY).contains(map.apply_point(p)));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "DMat4", into = "DMat4")
+)]
 pub struct Projectivity {
     matrix: DMat4,
     inverse: DMat4,
+}
+
+impl TryFrom<DMat4> for Projectivity {
+    type Error = Error;
+    /// See [`Projectivity::try_new`].
+    fn try_from(m: DMat4) -> Result<Self, Error> {
+        Projectivity::try_new(m)
+    }
+}
+
+impl From<Projectivity> for DMat4 {
+    fn from(p: Projectivity) -> DMat4 {
+        p.matrix
+    }
 }
 
 impl Projectivity {

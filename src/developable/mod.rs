@@ -1,0 +1,32 @@
+//! Developable surfaces as dual curves of planes ([Pottmann & Farin 1995],
+//! §4–5; `MATH.md` §3–4).
+//!
+//! A developable is a [`DualBezier`](crate::DualBezier) or
+//! [`DualBSpline`](crate::DualBSpline): the family of its tangent planes.
+//! The curve machinery gives tangent planes, generators, points of
+//! regression and osculating quadratic cones; this module adds what is
+//! specific to surfaces: default frame planes, the line of regression, the
+//! classification, planar sections, the two-view design helper, G¹ joins
+//! and contact checks, the convexity criterion and the conversion to the
+//! tensor-product point form.
+//!
+//! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+mod classify;
+mod continuity;
+mod conversion;
+mod convexity;
+mod frames;
+mod products;
+mod regression;
+mod section;
+mod svd;
+
+pub(crate) use classify::classify;
+pub(crate) use continuity::g1_continuation;
+pub(crate) use convexity::convexity_criterion;
+
+pub use classify::{CLASSIFICATION_TOLERANCE, Classification, DevelopableKind};
+pub use continuity::{Continuity, geometric_continuity};
+pub use frames::{FrameChoice, default_frame_planes};
+pub use section::two_view_traces;

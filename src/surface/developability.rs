@@ -1,0 +1,252 @@
+//! The developability check of a rational ruled surface given by two rows
+//! ([Pottmann & Farin 1995], §5; `MATH.md` §4).
+//!
+//! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+use std::f64::consts::PI;
+
+use glam::{DMat4, DVec4};
+
+use super::RationalSurface;
+use crate::{Error, Point, RationalBSpline, RationalCurve};
+
+/// The scale-free developability defect of the rational ruled surface
+/// X(t, u) = (1 − u)·A(t) + u·B(t) spanned by two rows (homogeneous curves
+/// of points on a common domain):
+///
+/// ```text
+/// δ(A, B) = max over samples t of  |det[A, A′, B, B′](t)| / (‖A‖·‖A′‖·‖B‖·‖B′‖)
+/// ```
+///
+/// (a sample with a zero factor in the denominator counts as 0, since the
+/// determinant vanishes with it). The ruled surface is developable exactly
+/// when det[A, A′, B, B′] ≡ 0 (`MATH.md` §4: the tangent plane is the same
+/// along each generator; in Cartesian terms det(`S_t`, `S_u`, `S_tu`) = 0,
+/// i.e. K = 0). By Hadamard's inequality 0 ≤ δ ≤ 1, and δ is invariant
+/// under scaling either row by a constant; δ is rounding-sized (≈ 1e-15)
+/// for a developable and of order one for a skew ruled surface (≈ 0.5
+/// for the hyperbolic paraboloid z = xy over [0, 1]²).
+///
+/// On each span the determinant is a polynomial of degree at most
+/// 2(p_A + p_B) − 2 (4p − 2 for two rows of degree p), so 2(p_A + p_B) − 1
+/// distinct samples decide whether it vanishes identically; the figure
+/// takes 2(p_A + p_B) + 2 Chebyshev nodes
+///
+/// ```text
+/// t_k = a + (b − a)·(1 − cos(π(k + ½)/N))/2,   k = 0 … N − 1,   N = 2(p_A + p_B) + 2
+/// ```
+///
+/// inside every non-empty span [a, b] of the union of both knot vectors
+/// (interior nodes: the derivatives are one-sided at knots). Columns are
+/// normalized before the determinant, so no coordinates overflow. Errors
+/// ([`Error::DomainMismatch`]) unless both curves have exactly the same
+/// domain.
+///
+/// ```
+/// use developable::{KnotVector, Point, RationalBSpline, developability_defect};
+/// use glam::DVec4;
+/// let line = |a: DVec4, b: DVec4| RationalBSpline::<Point>::try_new(KnotVector::bezier(1).unwrap(), vec![a, b]).unwrap();
+/// // z = xy: the rows y = 0 and y = 1 of a bilinear patch are skew lines.
+/// let a = line(DVec4::new(0.0, 0.0, 0.0, 1.0), DVec4::new(1.0, 0.0, 0.0, 1.0));
+/// let b = line(DVec4::new(0.0, 1.0, 0.0, 1.0), DVec4::new(1.0, 1.0, 1.0, 1.0));
+/// assert!(developability_defect(&a, &b).unwrap() > 0.4);
+/// // Two parallel lines span a plane: developable.
+/// let c = line(DVec4::new(0.0, 1.0, 0.0, 1.0), DVec4::new(1.0, 1.0, 0.0, 1.0));
+/// assert!(developability_defect(&a, &c).unwrap() < 1e-15);
+/// ```
+pub fn developability_defect(
+    a: &RationalBSpline<Point>,
+    b: &RationalBSpline<Point>,
+) -> Result<f64, Error> {
+    let (first, second) = (a.domain(), b.domain());
+    if first != second {
+        return Err(Error::DomainMismatch { first, second });
+    }
+    let (start, end) = first;
+    let mut breaks = vec![start, end];
+    breaks.extend(
+        a.knots()
+            .knots()
+            .iter()
+            .chain(b.knots().knots())
+            .copied()
+            .filter(|&k| k > start && k < end),
+    );
+    breaks.sort_by(f64::total_cmp);
+    breaks.dedup();
+    let samples = 2 * (a.degree() + b.degree()) + 2;
+    let mut worst = 0.0_f64;
+    for span in breaks.windows(2) {
+        let (lo, hi) = (span[0], span[1]);
+        for k in 0..samples {
+            let x = 0.5 * (1.0 - (PI * (k as f64 + 0.5) / samples as f64).cos());
+            let t = lo + (hi - lo) * x;
+            worst = worst.max(defect_at(a, b, t)?);
+        }
+    }
+    Ok(worst)
+}
+
+/// |det[Â, Â′, B̂, B̂′]| at t with unit columns (0 for a zero column).
+fn defect_at(a: &RationalBSpline<Point>, b: &RationalBSpline<Point>, t: f64) -> Result<f64, Error> {
+    let (mut da, mut db) = ([DVec4::ZERO; 2], [DVec4::ZERO; 2]);
+    a.derivatives_into(t, &mut da)?;
+    b.derivatives_into(t, &mut db)?;
+    let mut columns = [DVec4::ZERO; 4];
+    for (c, v) in columns.iter_mut().zip([da[0], da[1], db[0], db[1]]) {
+        let m = v.abs().max_element();
+        if m == 0.0 {
+            return Ok(0.0);
+        }
+        if !m.is_finite() {
+            return Err(Error::Degenerate {
+                what: "finite homogeneous derivative",
+                t,
+            });
+        }
+        let v = v / m;
+        *c = v / v.length();
+    }
+    Ok(
+        DMat4::from_cols(columns[0], columns[1], columns[2], columns[3])
+            .determinant()
+            .abs(),
+    )
+}
+
+impl RationalSurface {
+    /// The developability defect of a surface of u-degree 1: the largest
+    /// [`developability_defect`] of consecutive control columns j, j + 1
+    /// (each pair spans one ruled strip; for a (2m − 2, 1) Bézier
+    /// developable the only pair is the paper's two rows, eq. 12, the
+    /// sections with α and β). Errors ([`Error::Degree`]) unless q = 1.
+    ///
+    /// ```
+    /// use developable::RationalSurface;
+    /// use glam::DVec4;
+    /// let w = std::f64::consts::FRAC_1_SQRT_2;
+    /// let col = |x: f64, y: f64, c: f64| vec![DVec4::new(c * x, c * y, 0.0, c), DVec4::new(c * x, c * y, 3.0 * c, c)];
+    /// let cylinder = RationalSurface::from_bezier_net(vec![col(2.0, 0.0, 1.0), col(2.0, 2.0, w), col(0.0, 2.0, 1.0)]).unwrap();
+    /// assert!(cylinder.developability_defect().unwrap() < 1e-14);
+    /// let p = |x: f64, y: f64| DVec4::new(x, y, x * y, 1.0);
+    /// let saddle = RationalSurface::from_bezier_net(vec![vec![p(0., 0.), p(0., 1.)], vec![p(1., 0.), p(1., 1.)]]).unwrap();
+    /// assert!(saddle.developability_defect().unwrap() > 0.4);
+    /// ```
+    pub fn developability_defect(&self) -> Result<f64, Error> {
+        let q = self.knots_u.degree();
+        if q != 1 {
+            return Err(Error::Degree {
+                min: 1,
+                max: 1,
+                found: q,
+            });
+        }
+        let mut worst = 0.0_f64;
+        for j in 1..self.knots_u.control_count() {
+            let defect = developability_defect(&self.row_curve(j - 1)?, &self.row_curve(j)?)?;
+            worst = worst.max(defect);
+        }
+        Ok(worst)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::fixtures;
+    use super::*;
+    use crate::KnotVector;
+
+    #[test]
+    fn developables_have_rounding_sized_defect() {
+        // Exact rational data: the defect is a determinant of nearly
+        // dependent unit columns, rounding only (≤ 1e-14).
+        for s in [
+            fixtures::cylinder(2.0, 3.0),
+            fixtures::cone(1.0, 2.0),
+            fixtures::cone_to_apex(),
+        ] {
+            let d = s.developability_defect().unwrap();
+            assert!(d < 1e-14, "defect {d}");
+        }
+    }
+
+    #[test]
+    fn the_hyperbolic_paraboloid_is_clearly_not_developable() {
+        // On [0, 1]²: det = −1, the figure 1/(2(1 + t²)) peaks near 1/2.
+        let s = fixtures::saddle((0.0, 1.0), (0.0, 1.0));
+        let d = s.developability_defect().unwrap();
+        assert!(d > 0.49 && d <= 0.5, "defect {d}");
+        // Multi-strip surfaces: one skew strip is enough.
+        assert!(fixtures::strips().developability_defect().unwrap() > 0.1);
+    }
+
+    #[test]
+    fn tangent_surface_of_the_twisted_cubic_is_developable() {
+        // S = c + u·c′, c = (t, t², t³) (`MATH.md` §5): exact polynomial
+        // rows, so rounding only. Moving one control point of the row
+        // u = 1 by 0.1 makes it a skew ruled surface.
+        let s = fixtures::tangent_surface();
+        assert!(s.developability_defect().unwrap() < 1e-14);
+        let mut rows = s.rows();
+        rows[2][1].y += 0.1;
+        let skew = RationalSurface::from_bezier_net(rows).unwrap();
+        assert!(skew.developability_defect().unwrap() > 1e-3);
+    }
+
+    #[test]
+    fn b_spline_rows_with_different_knots_and_degrees() {
+        // A cubic B-spline row and its translate along z, the translate
+        // written with one knot inserted and elevated to degree 4: the same
+        // cylinder, so developable; the spans of both knot vectors are sampled.
+        let knots = KnotVector::try_new(vec![0., 0., 0., 0., 0.4, 1., 1., 1., 1.], 3).unwrap();
+        let c = vec![
+            DVec4::new(0.0, 0.0, 0.0, 1.0),
+            DVec4::new(1.0, 2.0, 0.5, 2.0),
+            DVec4::new(2.0, -1.0, 1.0, 1.0),
+            DVec4::new(3.0, 1.0, -0.5, 0.5),
+            DVec4::new(4.0, 0.0, 0.0, 1.0),
+        ];
+        let shift = |v: &DVec4| *v + DVec4::new(0.0, 0.0, v.w, 0.0); // z += 1
+        let a = RationalBSpline::<Point>::try_new(knots.clone(), c.clone()).unwrap();
+        let b = RationalBSpline::<Point>::try_new(knots.clone(), c.iter().map(shift).collect())
+            .unwrap()
+            .insert_knot(0.7)
+            .unwrap()
+            .elevated()
+            .unwrap();
+        assert_eq!(b.degree(), 4);
+        assert!(developability_defect(&a, &b).unwrap() < 1e-13);
+        let mut moved: Vec<DVec4> = c.iter().map(shift).collect();
+        moved[2].y += 0.5;
+        let b = RationalBSpline::<Point>::try_new(knots, moved).unwrap();
+        assert!(developability_defect(&a, &b).unwrap() > 1e-3);
+    }
+
+    #[test]
+    fn the_figure_is_scale_free_and_domains_must_match() {
+        let s = fixtures::saddle((0.0, 1.0), (0.0, 1.0));
+        let (a, b) = (s.row_curve(0).unwrap(), s.row_curve(1).unwrap());
+        let scale = |c: &RationalBSpline<Point>, f: f64| {
+            RationalBSpline::<Point>::try_new(
+                c.knots().clone(),
+                c.control_vectors().iter().map(|v| f * *v).collect(),
+            )
+            .unwrap()
+        };
+        let d = developability_defect(&a, &b).unwrap();
+        let d2 = developability_defect(&scale(&a, 1e200), &scale(&b, -1e-200)).unwrap();
+        assert!((d - d2).abs() < 1e-15);
+        let c = b.reparameterized(0.0, 2.0).unwrap();
+        assert_eq!(
+            developability_defect(&a, &c).unwrap_err(),
+            Error::DomainMismatch {
+                first: (0.0, 1.0),
+                second: (0.0, 2.0)
+            }
+        );
+        assert!(matches!(
+            fixtures::sphere_octant(1.0).developability_defect(),
+            Err(Error::Degree { found: 2, .. })
+        ));
+    }
+}
