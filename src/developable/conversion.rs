@@ -93,10 +93,10 @@ fn finish(mut rows: Rows, ratio: f64) -> Result<RationalSurface, Error> {
         first_weight_root(&rows.pieces[0]),
         first_weight_root(&rows.pieces[1]),
     ];
-    if let (Some((ta, true)), Some((tb, true))) = (roots[0], roots[1]) {
-        if (ta - tb).abs() <= 1e-9 * (1.0 + ta.abs()) {
-            return Err(Error::SharedGenerator { t: ta });
-        }
+    if let (Some((ta, true)), Some((tb, true))) = (roots[0], roots[1])
+        && (ta - tb).abs() <= 1e-9 * (1.0 + ta.abs())
+    {
+        return Err(Error::SharedGenerator { t: ta });
     }
     for (plane, root) in roots.iter().enumerate() {
         match *root {

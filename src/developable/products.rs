@@ -6,7 +6,7 @@ use glam::DVec4;
 use crate::curve::binomial;
 use crate::projective::wedge_vectors;
 
-/// The Bézier points of a planar section C(t) = U_l(t) ∧ U_r(t) ∧ γ of a
+/// The Bézier points of a planar section C(t) = `U_l`(t) ∧ `U_r`(t) ∧ γ of a
 /// dual Bézier curve of degree m (eq. 9–11):
 ///
 /// ```text

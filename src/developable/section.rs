@@ -54,7 +54,7 @@ impl DualBezier {
     /// P_k(γ) = 1/C(2m−2,k) · Σ_{i+j=k} C(m−1,i)·C(m−1,j) · Bᵢ*∧Bⱼ₊₁*∧γ
     /// ```
     ///
-    /// where U_l, U_r are the two planes of the penultimate de Casteljau
+    /// where `U_l`, `U_r` are the two planes of the penultimate de Casteljau
     /// step, so C(t) is the point where the generator at t meets γ. Errors
     /// for m < 2 and when a `P_k` vanishes (γ contains the first or last
     /// generator, or an interior Bézier point cancels).

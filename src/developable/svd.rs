@@ -11,7 +11,7 @@ use glam::{DMat4, DVec4};
 /// are orthogonal; then the column norms are the singular values and the
 /// accumulated rotations V the right singular vectors. It computes small
 /// singular values with an absolute error of a few ε·σ₁, much better than
-/// the eigenvalues of AᵀA (error ε·σ₁² in σ²).
+/// the eigenvalues of `AᵀA` (error ε·σ₁² in σ²).
 pub(crate) fn singular_values(rows: &[DVec4]) -> ([f64; 4], [DVec4; 4]) {
     // Columns of A as vectors of length n, stored column-major.
     let n = rows.len();
@@ -41,10 +41,10 @@ pub(crate) fn singular_values(rows: &[DVec4]) -> ([f64; 4], [DVec4; 4]) {
                     row[p] = c * x - s * y;
                     row[q] = s * x + c * y;
                 }
+                let (vp, vq) = (v[p], v[q]);
                 for k in 0..4 {
-                    let (x, y) = (v[p][k], v[q][k]);
-                    v[p][k] = c * x - s * y;
-                    v[q][k] = s * x + c * y;
+                    v[p][k] = c * vp[k] - s * vq[k];
+                    v[q][k] = s * vp[k] + c * vq[k];
                 }
             }
         }

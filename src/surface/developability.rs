@@ -28,15 +28,15 @@ use crate::{Error, Point, RationalBSpline, RationalCurve};
 /// for the hyperbolic paraboloid z = xy over [0, 1]²).
 ///
 /// On each span the determinant is a polynomial of degree at most
-/// 2(p_A + p_B) − 2 (4p − 2 for two rows of degree p), so 2(p_A + p_B) − 1
-/// distinct samples decide whether it vanishes identically; the figure
-/// takes 2(p_A + p_B) + 2 Chebyshev nodes
+/// 2(a + b) − 2 for rows of degrees a and b (4p − 2 for two rows of degree
+/// p), so 2(a + b) − 1 distinct samples decide whether it vanishes
+/// identically; the figure takes N = 2(a + b) + 2 Chebyshev nodes
 ///
 /// ```text
-/// t_k = a + (b − a)·(1 − cos(π(k + ½)/N))/2,   k = 0 … N − 1,   N = 2(p_A + p_B) + 2
+/// t_k = t₀ + (t₁ − t₀)·(1 − cos(π(k + ½)/N))/2,   k = 0 … N − 1
 /// ```
 ///
-/// inside every non-empty span [a, b] of the union of both knot vectors
+/// inside every non-empty span [t₀, t₁] of the union of both knot vectors
 /// (interior nodes: the derivatives are one-sided at knots). Columns are
 /// normalized before the determinant, so no coordinates overflow. Errors
 /// ([`Error::DomainMismatch`]) unless both curves have exactly the same
@@ -220,6 +220,46 @@ mod tests {
         moved[2].y += 0.5;
         let b = RationalBSpline::<Point>::try_new(knots, moved).unwrap();
         assert!(developability_defect(&a, &b).unwrap() > 1e-3);
+    }
+
+    #[test]
+    fn converted_dual_curves_are_developable() {
+        // `MATH.md` §4: the (2m − 2, 1) net of a dual curve between two
+        // reference planes has det[A, A′, B, B′] ≡ 0 and K = 0 away from
+        // the line of regression. Rounding of the conversion's wedges and
+        // of the quotient rule only (observed: defect ≈ 5e-17, |K| ≈ 1e-31 on
+        // a patch of size ≈ 1), so defect ≤ 1e-14 and |K| ≤ 1e-12.
+        use crate::{DualBSpline, DualBezier, Plane};
+        let planes = vec![
+            DVec4::new(1.0, 0.0, 0.2, -1.0),
+            DVec4::new(0.3, 1.0, 0.0, -1.0),
+            DVec4::new(-1.0, 0.1, 0.4, -1.0),
+            DVec4::new(-0.3, -1.0, 0.5, -1.2),
+        ];
+        let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
+        let bezier = DualBezier::try_new(planes.clone()).unwrap();
+        let mut extended = planes;
+        extended.push(DVec4::new(0.5, -0.8, 0.3, -1.0));
+        let bspline =
+            DualBSpline::try_new(KnotVector::clamped_uniform(3, 5).unwrap(), extended).unwrap();
+        for s in [
+            bezier.to_tensor_product(Plane::XY, beta).unwrap(),
+            bspline.to_tensor_product(Plane::XY, beta).unwrap(),
+        ] {
+            let d = s.developability_defect().unwrap();
+            assert!(d < 1e-14, "defect {d}");
+            for (t, u) in [(0.2, 0.3), (0.55, 0.7), (0.9, 0.5)] {
+                let k = s.gaussian_curvature(t, u).unwrap();
+                assert!(k.abs() < 1e-12, "K = {k} at ({t}, {u})");
+            }
+        }
+        // A generic ruled surface with the same rows is not: perturb one row point.
+        let s = bezier.to_tensor_product(Plane::XY, beta).unwrap();
+        let mut rows = s.rows();
+        let w = rows[2][1].w;
+        rows[2][1].y += 0.05 * w;
+        let skew = RationalSurface::from_bezier_net(rows).unwrap();
+        assert!(skew.developability_defect().unwrap() > 1e-4);
     }
 
     #[test]

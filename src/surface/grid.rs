@@ -7,9 +7,9 @@ use super::rational_surface::span_of;
 use crate::{Error, MAX_DEGREE};
 
 impl RationalSurface {
-    /// Checks the output length ts.len()·us.len() and every parameter.
+    /// Checks the output length (`ts.len()`·`us.len()`) and every parameter.
     fn check_grid(&self, ts: &[f64], us: &[f64], out: &[DVec4]) -> Result<(), Error> {
-        let expected = ts.len().checked_mul(us.len()).unwrap_or(usize::MAX);
+        let expected = ts.len().saturating_mul(us.len());
         if out.len() != expected {
             return Err(Error::BufferLength {
                 expected,

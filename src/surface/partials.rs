@@ -403,7 +403,7 @@ mod tests {
         // x = 32·u (a line written with degree 32): X = (32u, 0, 0, 1),
         // X_u = (32, 0, 0, 0). Every row is the same, so all t-derivatives
         // are exactly zero; the u-derivatives of order k ≥ 2 vanish up to
-        // rounding amplified by 32!/(32 − k)! (≈ 1e-13 for k ≤ 4).
+        // rounding amplified by 32!/(32 − k)!: below 1e3·ε·32!/(32 − k)!·max|x|.
         assert!((e[0] - DVec4::new(19.2, 0.0, 0.0, 1.0)).length() < 1e-13);
         assert!((e[2] - DVec4::new(32.0, 0.0, 0.0, 0.0)).length() < 1e-13);
         for k in 1..=40 {
@@ -411,11 +411,12 @@ mod tests {
                 assert_eq!(e[RationalSurface::partial_index(a, k - a)], DVec4::ZERO);
             }
         }
-        for k in 2..=4 {
-            assert!(
-                e[RationalSurface::partial_index(0, k)].length() < 1e-11,
-                "order {k}"
-            );
+        let mut falling = 32.0;
+        for k in 2..=6 {
+            falling *= (33 - k) as f64;
+            let bound = 1e3 * f64::EPSILON * falling * 32.0;
+            let v = e[RationalSurface::partial_index(0, k)].length();
+            assert!(v < bound, "order {k}: {v:e} ≥ {bound:e}");
         }
     }
 
