@@ -19,14 +19,26 @@
 //!   [`BSplineCurve`], [`DualBSpline`]), validated [`KnotVector`]s, the
 //!   shared interface [`RationalCurve`], and the kind-specific
 //!   [`PointCurve`] (curvature, torsion, tangent) and [`PlaneCurve`]
-//!   (generator, point of regression).
+//!   (tangent plane, generator, point of regression, classification,
+//!   convexity criterion).
+//! * Developables (§4): default frame planes ([`FrameChoice`]), the
+//!   [`DevelopableKind`] (pencil, cone, cylinder, tangent surface), the line
+//!   of regression, planar sections, the two-view helper
+//!   [`two_view_traces`], G¹ continuations and [`geometric_continuity`].
+//! * Conversion (§5): `to_tensor_product` turns a dual Bézier or B-spline
+//!   developable into a [`RationalSurface`] of degree (2m − 2, 1) between two
+//!   reference planes, exactly and without the line of regression; the
+//!   surface evaluates points, partial derivatives, normals and curvatures,
+//!   tessellates to a [`Mesh`] (OBJ), and [`developability_defect`] checks
+//!   any rational ruled surface.
+//! * Feature `serde`: validated Serialize/Deserialize for the public types.
 //!
 //! Conventions (`MATH.md` §1): homogeneous vectors put the weight **last**,
 //! a plane (a, b, c, d) is ax + by + cz + dw = 0, and every tolerance is
 //! scale-free (see [`INCIDENCE_TOLERANCE`], [`DEPENDENCE_TOLERANCE`]).
 //!
 //! ```
-//! use developable::{DualBezier, Element, PlaneCurve, Point, RationalCurve};
+//! use developable::{DualBezier, Element, Plane, PlaneCurve, Point, RationalCurve};
 //! use glam::{DVec3, DVec4};
 //!
 //! // A dual quadratic: three tangent planes of the cone x² + y² = z²
@@ -41,6 +53,14 @@
 //! assert!(vertex.coincides(Point::ORIGIN));
 //! // The generator lies in its tangent plane.
 //! assert!(u.generator(0.3).unwrap().lies_in(u.eval(0.3).unwrap()));
+//!
+//! // The patch of the cone between the planes z = 1 and z = 2, as a
+//! // rational (2, 1) tensor-product surface: its points lie on the cone.
+//! let (alpha, beta) = (Plane::from_equation(0.0, 0.0, 1.0, -1.0).unwrap(),
+//!     Plane::from_equation(0.0, 0.0, 1.0, -2.0).unwrap());
+//! let surface = u.to_tensor_product(alpha, beta).unwrap();
+//! let p = surface.point(0.3, 0.5).unwrap();
+//! assert!(((p.x * p.x + p.y * p.y).sqrt() - p.z).abs() < 1e-14);
 //! ```
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M

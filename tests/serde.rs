@@ -64,3 +64,25 @@ fn deserialization_validates() {
     let singular = serde_json::to_string(&glam::DMat4::ZERO).unwrap();
     assert!(serde_json::from_str::<Projectivity>(&singular).is_err());
 }
+
+#[test]
+fn surfaces_round_trip() {
+    use developable::RationalSurface;
+    let u = DualBezier::try_new(vec![
+        DVec4::new(1.0, 0.0, 0.2, -1.0),
+        DVec4::new(0.3, 1.0, 0.0, -1.0),
+        DVec4::new(-1.0, 0.1, 0.4, -1.0),
+    ])
+    .unwrap();
+    let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
+    let s = u.to_tensor_product(Plane::XY, beta).unwrap();
+    assert_eq!(round_trip(&s), s);
+    let mesh = s.tessellate(4, 2).unwrap();
+    assert_eq!(round_trip(&mesh), mesh);
+    assert!(
+        serde_json::from_str::<RationalSurface>(
+            r#"{"knots_t": {"degree": 1, "knots": [0, 0, 1, 1]}, "knots_u": {"degree": 1, "knots": [0, 0, 1, 1]}, "rows": [[[0, 0, 0, 1], [1, 0, 0, 1]]]}"#
+        )
+        .is_err()
+    );
+}

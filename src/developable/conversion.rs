@@ -94,7 +94,7 @@ fn finish(mut rows: Rows, ratio: f64) -> Result<RationalSurface, Error> {
         first_weight_root(&rows.pieces[1]),
     ];
     if let (Some((ta, true)), Some((tb, true))) = (roots[0], roots[1])
-        && (ta - tb).abs() <= 1e-9 * (1.0 + ta.abs())
+        && (ta - tb).abs() <= 1e-9 * (rows.knots.domain().1 - rows.knots.domain().0)
     {
         return Err(Error::SharedGenerator { t: ta });
     }

@@ -22,6 +22,7 @@ use crate::Error;
 /// assert!((b - a).cross(c - a).dot(m.normals[0]) > 0.0);
 /// ```
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Mesh {
     /// The vertex positions.
     pub vertices: Vec<DVec3>,

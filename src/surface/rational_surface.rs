@@ -46,6 +46,11 @@ use crate::{Error, KnotVector, Point, RationalBSpline};
 ///
 /// [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "RawSurface", into = "RawSurface")
+)]
 pub struct RationalSurface {
     /// Knots in t (degree p, n + 1 control points per column).
     pub(super) knots_t: KnotVector,
@@ -53,6 +58,35 @@ pub struct RationalSurface {
     pub(super) knots_u: KnotVector,
     /// Homogeneous control points, column-major: `net[j·(n+1) + i]` = `P_ij`.
     pub(super) net: Vec<DVec4>,
+}
+
+/// The serialized form of a [`RationalSurface`]: knot vectors and
+/// `rows[i][j]` as in [`RationalSurface::try_new`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct RawSurface {
+    knots_t: KnotVector,
+    knots_u: KnotVector,
+    rows: Vec<Vec<DVec4>>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<RawSurface> for RationalSurface {
+    type Error = Error;
+    fn try_from(r: RawSurface) -> Result<Self, Error> {
+        RationalSurface::try_new(r.knots_t, r.knots_u, r.rows)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<RationalSurface> for RawSurface {
+    fn from(s: RationalSurface) -> RawSurface {
+        RawSurface {
+            rows: s.rows(),
+            knots_t: s.knots_t,
+            knots_u: s.knots_u,
+        }
+    }
 }
 
 impl RationalSurface {
