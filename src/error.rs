@@ -74,6 +74,16 @@ pub enum Error {
         /// The knot value `u_k` = `u_{k+1}`.
         value: f64,
     },
+    /// Two consecutive distinct knots are closer than the smallest span
+    /// allowed (a fixed fraction of the knot range).
+    KnotSpanTooShort {
+        /// Index i of the knot ending the span [u_{i−1}, u_i].
+        index: usize,
+        /// The span's length.
+        length: f64,
+        /// The smallest length allowed.
+        min: f64,
+    },
     /// The parameter domain has zero length.
     EmptyDomain {
         /// Start of the domain.
@@ -268,6 +278,10 @@ impl fmt::Display for Error {
             Error::Degenerate { what, t } => {
                 write!(f, "degenerate geometry at t = {t}: no {what}")
             }
+            Error::KnotSpanTooShort { index, length, min } => write!(
+                f,
+                "knot span ending at index {index} has length {length:e}, below the minimum {min:e}"
+            ),
             Error::EmptyDomain { start, end } => {
                 write!(f, "empty parameter domain [{start}, {end}]")
             }

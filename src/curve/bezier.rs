@@ -310,13 +310,15 @@ impl<E: Element> RationalCurve for RationalBezier<E> {
     fn derivatives_into(&self, t: f64, out: &mut [DVec4]) -> Result<(), Error> {
         check_unit(t)?;
         bezier_derivatives(&self.control, t, out);
-        Ok(())
+        super::check_finite_values(out)
     }
 
     #[inline]
     fn eval_homogeneous(&self, t: f64) -> Result<DVec4, Error> {
         check_unit(t)?;
-        Ok(self.blossom(|_| t))
+        let v = self.blossom(|_| t);
+        super::check_finite_values(&[v])?;
+        Ok(v)
     }
 
     fn level_into(&self, t: f64, r: usize, out: &mut [DVec4]) -> Result<usize, Error> {

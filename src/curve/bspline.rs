@@ -519,13 +519,15 @@ impl<E: Element> RationalCurve for RationalBSpline<E> {
     fn derivatives_into(&self, t: f64, out: &mut [DVec4]) -> Result<(), Error> {
         let span = self.knots.span(t)?;
         bspline_derivatives(self.local(span), self.knots.knots(), span, t, out);
-        Ok(())
+        super::check_finite_values(out)
     }
 
     #[inline]
     fn eval_homogeneous(&self, t: f64) -> Result<DVec4, Error> {
         let span = self.knots.span(t)?;
-        Ok(self.blossom_on_span(span, |_| t))
+        let v = self.blossom_on_span(span, |_| t);
+        super::check_finite_values(&[v])?;
+        Ok(v)
     }
 
     fn level_into(&self, t: f64, r: usize, out: &mut [DVec4]) -> Result<usize, Error> {

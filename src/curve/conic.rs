@@ -58,27 +58,42 @@ impl<E: Element> RationalBezier<E> {
         Ok(self.reversed().osculating_conic_at_start()?.reversed())
     }
 
-    /// The special osculating conic at the parameter t: the start conic of
-    /// the piece [t, 1] (subdivision; Remark 3.1), or the end conic at
-    /// t = 1. The conic's parameter 0 (1 at t = 1) is the contact point.
+    /// An osculating conic at the parameter t, with the contact point at
+    /// its parameter 0 and running in the curve's direction: the special
+    /// conic at the start of the piece [t, 1] for t ≤ ½; for t > ½ the
+    /// special conic at the end of [0, t], continued past the contact point
+    /// (subdivision, Remark 3.1; the longer piece keeps the digits — a short
+    /// piece has nearly equal control vectors).
     ///
     /// ```
     /// use developable::{BezierCurve, PointCurve};
     /// use glam::DVec3;
     /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::new(2.0, 1.0, 0.0),
     ///     DVec3::new(2.0, 3.0, 1.0)], &[1.0, 2.0, 0.5, 1.0]).unwrap();
-    /// let k = c.osculating_conic(0.6).unwrap();
-    /// assert!((k.point(0.0).unwrap() - c.point(0.6).unwrap()).length() < 1e-14);
-    /// assert!((k.curvature(0.0).unwrap() - c.curvature(0.6).unwrap()).abs() < 1e-11);
+    /// let k = c.osculating_conic(0.4).unwrap();
+    /// assert!((k.point(0.0).unwrap() - c.point(0.4).unwrap()).length() < 1e-14);
+    /// assert!((k.curvature(0.0).unwrap() - c.curvature(0.4).unwrap()).abs() < 1e-11);
+    /// let k = c.osculating_conic(0.9).unwrap();
+    /// assert!((k.point(0.0).unwrap() - c.point(0.9).unwrap()).length() < 1e-14);
+    /// assert!((k.curvature(0.0).unwrap() - c.curvature(0.9).unwrap()).abs() < 1e-11);
     /// ```
     pub fn osculating_conic(&self, t: f64) -> Result<RationalBezier<E>, Error> {
-        if t == 1.0 {
-            return self.osculating_conic_at_end();
-        }
         if t == 0.0 {
             return self.osculating_conic_at_start();
         }
-        self.segment(t, 1.0)?.osculating_conic_at_start()
+        // Subdivide so that the piece keeps at least half the interval:
+        // a short piece has nearly equal control vectors and loses digits.
+        if t <= 0.5 {
+            self.segment(t, 1.0)?.osculating_conic_at_start()
+        } else {
+            // The end conic of [0, t] touches at its parameter 1; its
+            // continuation over [1, 2] (blossoms b(1,1), b(1,2), b(2,2)) is
+            // an arc of the same conic that starts at the contact point and
+            // runs forwards, like the one for t ≤ ½.
+            let k = self.segment(0.0, t)?.osculating_conic_at_end()?;
+            let arg = |x: f64, y: f64| k.blossom(move |r| if r == 1 { x } else { y });
+            RationalBezier::try_new(vec![arg(1.0, 1.0), arg(1.0, 2.0), arg(2.0, 2.0)])
+        }
     }
 }
 
@@ -86,7 +101,7 @@ impl<E: Element> RationalBSpline<E> {
     /// The special osculating conic (for planes: quadratic cone) at t, from
     /// the Bézier piece of the span containing t; see
     /// [`RationalBezier::osculating_conic`]. Its parameter 0 is the
-    /// contact point (1 at the end of the domain).
+    /// contact point.
     ///
     /// ```
     /// use developable::{KnotVector, PointCurve, RationalBSpline};

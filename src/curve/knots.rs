@@ -4,6 +4,9 @@ use crate::Error;
 
 use super::MAX_DEGREE;
 
+/// The shortest non-empty span allowed, relative to the knot range.
+const MIN_SPAN: f64 = 1e-12;
+
 /// A validated knot vector u₀ ≤ u₁ ≤ … ≤ `u_{n+m+1}` of a B-spline of degree m
 /// with n + 1 control elements (`MATH.md` §2; Piegl & Tiller, ch. 2).
 ///
@@ -15,6 +18,9 @@ use super::MAX_DEGREE;
 /// non-decreasing, 1 ≤ m ≤ [`MAX_DEGREE`](crate::MAX_DEGREE), at least
 /// 2m + 2 knots; the first and last knot values occur at most m + 1 times,
 /// every other value at most m times (so that the curve is continuous);
+/// a non-empty span is at least 1e-12 times the whole knot range long
+/// (shorter spans have no usable parameter resolution and would make the
+/// basis functions overflow);
 /// the first and last spans of the domain, `[u_m, u_{m+1}]` and
 /// `[u_n, u_{n+1}]`, are non-empty (otherwise a control element would have
 /// no influence on the curve). Clamped (ends of multiplicity m + 1) and
@@ -119,6 +125,19 @@ impl KnotVector {
                 return Err(Error::KnotMultiplicity { value, max, found });
             }
             i = j;
+        }
+        // Spans shorter than τ·(u_last − u_first), τ = 1e-12, carry no usable
+        // parameter resolution and make the basis functions overflow.
+        let range = last - first;
+        for index in 1..knots.len() {
+            let length = knots[index] - knots[index - 1];
+            if length > 0.0 && !(length >= MIN_SPAN * range) {
+                return Err(Error::KnotSpanTooShort {
+                    index,
+                    length,
+                    min: MIN_SPAN * range,
+                });
+            }
         }
         let n = knots.len() - degree - 2;
         let (start, end) = (knots[degree], knots[n + 1]);
@@ -385,7 +404,23 @@ impl KnotVector {
     /// u'ᵢ = a + b − `u_{N−i}` with [a, b] the domain.
     pub(crate) fn reversed(&self) -> KnotVector {
         let (a, b) = self.domain();
-        let knots = self.knots.iter().rev().map(|&u| a + b - u).collect();
+        // u ↦ a + (b − u), with the domain ends mapped exactly (a + b − b
+        // need not round to a) and the result kept monotone.
+        let knots = self
+            .knots
+            .iter()
+            .rev()
+            .map(|&u| {
+                if u == b {
+                    a
+                } else if u == a {
+                    b
+                } else {
+                    let v = a + (b - u);
+                    if u > a && u < b { v.clamp(a, b) } else { v }
+                }
+            })
+            .collect();
         KnotVector {
             knots,
             degree: self.degree,
@@ -396,7 +431,21 @@ impl KnotVector {
     pub(crate) fn mapped(&self, c: f64, d: f64) -> Result<KnotVector, Error> {
         let (a, b) = self.domain();
         let s = (d - c) / (b - a);
-        let knots = self.knots.iter().map(|&u| c + (u - a) * s).collect();
+        // Domain ends map exactly onto c and d; interior knots stay inside.
+        let knots = self
+            .knots
+            .iter()
+            .map(|&u| {
+                if u == a {
+                    c
+                } else if u == b {
+                    d
+                } else {
+                    let v = c + (u - a) * s;
+                    if u > a && u < b { v.clamp(c, d) } else { v }
+                }
+            })
+            .collect();
         KnotVector::try_new(knots, self.degree)
     }
 }

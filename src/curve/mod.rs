@@ -78,3 +78,12 @@ fn check_level(degree: usize, r: usize, buffer: usize) -> Result<usize, Error> {
     }
     Ok(len)
 }
+
+/// Errors with the first non-finite coordinate of computed values (an
+/// overflowing derivative, say): never return ∞ or NaN as a value.
+fn check_finite_values(values: &[DVec4]) -> Result<(), Error> {
+    for (index, v) in values.iter().enumerate() {
+        crate::error::check_finite(*v, index)?;
+    }
+    Ok(())
+}

@@ -93,7 +93,14 @@ pub trait PointCurve: RationalCurve<Element = Point> {
                 t,
             });
         }
-        Ok(b.dot(d3) / b.length_squared())
+        let tau = b.dot(d3) / b.length_squared();
+        if !tau.is_finite() {
+            return Err(Error::Degenerate {
+                what: "torsion (overflow)",
+                t,
+            });
+        }
+        Ok(tau)
     }
 
     /// The tangent line at t, spanned by the two points of the penultimate

@@ -57,13 +57,14 @@ pub trait RationalCurve {
     /// s = (t − a)/(b − a)), in order, without allocating.
     fn visit_bezier_pieces(&self, visit: &mut dyn FnMut(f64, f64, &[DVec4]));
 
-    /// The largest norm of a control vector, the scale of the curve's
-    /// homogeneous values (used by the scale-free tolerances).
+    /// The largest modulus of a control vector coordinate, max ‖Dᵢ‖∞: the
+    /// scale of the curve's homogeneous values, used by the scale-free
+    /// tolerances (the maximum norm cannot overflow).
     #[must_use]
     fn scale(&self) -> f64 {
         self.control_vectors()
             .iter()
-            .map(|v| v.length())
+            .map(|v| v.abs().max_element())
             .fold(0.0, f64::max)
     }
 
@@ -83,10 +84,10 @@ pub trait RationalCurve {
     }
 
     /// The element C(t). Errors outside the domain and at a base point
-    /// (‖C(t)‖ ≤ τ·scale, τ = [`DEPENDENCE_TOLERANCE`]).
+    /// (‖C(t)‖∞ ≤ τ·[`scale`](RationalCurve::scale), τ = [`DEPENDENCE_TOLERANCE`]).
     fn eval(&self, t: f64) -> Result<Self::Element, Error> {
         let v = self.eval_homogeneous(t)?;
-        if !(v.length() > DEPENDENCE_TOLERANCE * self.scale()) {
+        if !(v.abs().max_element() > DEPENDENCE_TOLERANCE * self.scale()) {
             return Err(Error::BasePoint { t });
         }
         Self::Element::try_from_vector(v)
@@ -231,10 +232,14 @@ pub trait RationalCurve {
     /// assert_eq!(c.roots(Plane::XY).unwrap().len(), 2);
     /// ```
     fn sign_changes(&self, dual: <Self::Element as Element>::Dual) -> usize {
-        let h = dual.vector();
+        // H is defined up to scale, the Dᵢ up to one common factor: rescale
+        // both so that the products cannot over- or underflow.
+        let h = crate::projective::rescaled(dual.vector());
         let hn = h.length();
+        let common = self.scale();
         let values = self.control_vectors().iter().map(|d| {
-            let s = h.dot(*d);
+            let d = *d / common;
+            let s = h.dot(d);
             if s.abs() <= DEPENDENCE_TOLERANCE * hn * d.length() {
                 0.0
             } else {
@@ -266,15 +271,17 @@ pub trait RationalCurve {
     /// assert!(c.roots(Plane::from_equation(1.0, 0.0, 0.0, 0.0).unwrap()).unwrap() == vec![0.0]);
     /// ```
     fn roots(&self, dual: <Self::Element as Element>::Dual) -> Option<Vec<f64>> {
-        let h = dual.vector();
+        let h = crate::projective::rescaled(dual.vector());
         let hn = h.length();
+        let common = self.scale();
         let mut out = Vec::new();
         let mut identically_zero = false;
         self.visit_bezier_pieces(&mut |a, b, piece| {
             let mut c = [0.0; super::MAX_DEGREE + 1];
             let mut scale = 0.0_f64;
             for (ci, d) in c.iter_mut().zip(piece) {
-                let s = h.dot(*d);
+                let d = *d / common;
+                let s = h.dot(d);
                 let bound = hn * d.length();
                 scale = scale.max(bound);
                 *ci = if s.abs() <= DEPENDENCE_TOLERANCE * bound {

@@ -77,7 +77,10 @@ pub trait Element: Copy + Debug + PartialEq + sealed::Sealed + 'static {
     #[inline]
     #[must_use]
     fn is_incident_within(self, other: Self::Dual, tol: f64) -> bool {
-        let (a, b) = (self.vector(), other.vector());
+        let (a, b) = (
+            super::rescaled(self.vector()),
+            super::rescaled(other.vector()),
+        );
         super::is_negligible(a.dot(b), a.length() * b.length(), tol)
     }
 

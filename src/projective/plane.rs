@@ -194,7 +194,10 @@ impl Plane {
     /// ```
     #[must_use]
     pub fn contains_within(self, point: Point, tol: f64) -> bool {
-        let (v, x) = (self.0, point.homogeneous());
+        let (v, x) = (
+            super::rescaled(self.0),
+            super::rescaled(point.homogeneous()),
+        );
         is_negligible(v.dot(x), v.length() * x.length(), tol)
     }
 

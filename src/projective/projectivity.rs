@@ -54,8 +54,9 @@ impl Projectivity {
         inverse: DMat4::IDENTITY,
     };
 
-    /// A general projective map from its matrix. Errors when an entry is not
-    /// finite, or when the matrix is singular in the scale-free sense
+    /// A general projective map from its matrix, stored scaled to largest
+    /// entry ±1 (λM is the same map). Errors when an entry is not finite,
+    /// or when the matrix is singular in the scale-free sense
     ///
     /// ```text
     /// |det M| ≤ τ · Π ‖columnᵢ‖,   τ = DEPENDENCE_TOLERANCE (1e-12)
@@ -75,6 +76,22 @@ impl Projectivity {
         {
             crate::error::check_finite(col, i)?;
         }
+        // A projective map is defined up to a factor: work with the matrix
+        // scaled to largest entry 1, so that neither the determinant nor the
+        // inverse over- or underflows for λ·M.
+        let largest = [matrix.x_axis, matrix.y_axis, matrix.z_axis, matrix.w_axis]
+            .iter()
+            .map(|c| c.abs().max_element())
+            .fold(0.0_f64, f64::max);
+        if !(largest > 0.0) {
+            return Err(Error::SingularMatrix { scaled_det: 0.0 });
+        }
+        let matrix = DMat4::from_cols(
+            matrix.x_axis / largest,
+            matrix.y_axis / largest,
+            matrix.z_axis / largest,
+            matrix.w_axis / largest,
+        );
         let scale = matrix.x_axis.length()
             * matrix.y_axis.length()
             * matrix.z_axis.length()
@@ -133,7 +150,7 @@ impl Projectivity {
         Projectivity::try_new(DMat4::from_scale(s))
     }
 
-    /// The matrix M.
+    /// The matrix M, scaled to largest entry ±1.
     #[inline]
     #[must_use]
     pub fn matrix(&self) -> DMat4 {

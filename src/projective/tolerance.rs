@@ -67,12 +67,26 @@ pub const DEPENDENCE_TOLERANCE: f64 = 1e-12;
 /// ```
 #[must_use]
 pub fn projective_distance(a: DVec4, b: DVec4) -> f64 {
+    // Rescale by the largest modulus first so that lengths cannot overflow.
+    let (ma, mb) = (a.abs().max_element(), b.abs().max_element());
+    if !(ma > 0.0 && ma.is_finite() && mb > 0.0 && mb.is_finite()) {
+        return f64::INFINITY;
+    }
+    let (a, b) = (a / ma, b / mb);
     let (la, lb) = (a.length(), b.length());
     if !(la.is_finite() && lb.is_finite()) || la == 0.0 || lb == 0.0 {
         return f64::INFINITY;
     }
     let (a, b) = (a / la, b / lb);
     (a - a.dot(b) * b).length()
+}
+
+/// The vector divided by its largest modulus (finite, non-zero input), so
+/// that products of a few such vectors can neither overflow nor underflow.
+#[inline]
+pub(crate) fn rescaled(v: DVec4) -> DVec4 {
+    let m = v.abs().max_element();
+    if m > 0.0 && m.is_finite() { v / m } else { v }
 }
 
 /// `|value| ≤ tol · scale`, robust to NaN (NaN is never negligible).

@@ -48,7 +48,12 @@ pub(crate) fn wedge_vectors(a: DVec4, b: DVec4, c: DVec4) -> DVec4 {
 /// ```
 #[must_use]
 pub fn wedge<E: Element>(a: E, b: E, c: E) -> Option<E::Dual> {
-    let (va, vb, vc) = (a.vector(), b.vector(), c.vector());
+    // Elements are defined up to scale: rescale so nothing over- or underflows.
+    let (va, vb, vc) = (
+        super::rescaled(a.vector()),
+        super::rescaled(b.vector()),
+        super::rescaled(c.vector()),
+    );
     let k = wedge_vectors(va, vb, vc);
     let scale = va.length() * vb.length() * vc.length();
     if !(k.length() > DEPENDENCE_TOLERANCE * scale) {
