@@ -265,10 +265,8 @@ fn measure(
         let x = Point::from_cartesian(p)?;
         max_dist = max_dist.max(plane.signed_distance(x).map_or(f64::INFINITY, f64::abs) / size);
         let near_edge = regression(t).is_some_and(|r| (r - p).length() < 0.05 * size);
-        if !near_edge {
-            if let Ok(k) = surface.gaussian_curvature(t, u) {
-                max_k = max_k.max(k.abs() * size * size);
-            }
+        if !near_edge && let Ok(k) = surface.gaussian_curvature(t, u) {
+            max_k = max_k.max(k.abs() * size * size);
         }
     }
     Ok((max_k, max_dist))

@@ -77,7 +77,7 @@ pub enum Error {
     /// Two consecutive distinct knots are closer than the smallest span
     /// allowed (a fixed fraction of the knot range).
     KnotSpanTooShort {
-        /// Index i of the knot ending the span [u_{i−1}, u_i].
+        /// Index i of the knot ending the span `[u_{i−1}, u_i]`.
         index: usize,
         /// The span's length.
         length: f64,

@@ -214,8 +214,10 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     ///
     /// (k: span of t, s: multiplicity of t), Qᵢ = Dᵢ before and Dᵢ₋₁ after.
-    /// The curve is unchanged. Errors for t outside the domain or when the
-    /// multiplicity would exceed its bound.
+    /// The curve is unchanged. Errors for t outside the domain, when the
+    /// multiplicity would exceed its bound, and for t at a domain end of an
+    /// unclamped curve ([`Error::EmptyEndSpan`]: the end span would be
+    /// empty; use [`RationalBSpline::clamped`] to clamp).
     ///
     /// ```
     /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};

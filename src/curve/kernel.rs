@@ -146,20 +146,36 @@ pub(crate) fn binomial(n: usize, k: usize) -> f64 {
 /// ```
 ///
 /// (0 for i > m), the basis of the Bézier form, evaluated directly (for
-/// checks; curves evaluate by de Casteljau's algorithm).
+/// checks; curves evaluate by de Casteljau's algorithm). Errors for a
+/// degree above [`MAX_DEGREE`] or a non-finite t.
 ///
 /// ```
 /// use developable::bernstein;
-/// assert_eq!(bernstein(2, 1, 0.5), 0.5);
-/// let sum: f64 = (0..=5).map(|i| bernstein(5, i, 0.3)).sum();
+/// assert_eq!(bernstein(2, 1, 0.5).unwrap(), 0.5);
+/// let sum: f64 = (0..=5).map(|i| bernstein(5, i, 0.3).unwrap()).sum();
 /// assert!((sum - 1.0).abs() < 1e-15);
+/// assert!(bernstein(1000, 3, 0.5).is_err());
 /// ```
-#[must_use]
-pub fn bernstein(degree: usize, i: usize, t: f64) -> f64 {
-    if i > degree {
-        return 0.0;
+pub fn bernstein(degree: usize, i: usize, t: f64) -> Result<f64, crate::Error> {
+    if degree > MAX_DEGREE {
+        return Err(crate::Error::Degree {
+            min: 0,
+            max: MAX_DEGREE,
+            found: degree,
+        });
     }
-    binomial(degree, i) * t.powi(i as i32) * (1.0 - t).powi((degree - i) as i32)
+    if !t.is_finite() {
+        return Err(crate::Error::NonFinite { index: 0, value: t });
+    }
+    if i > degree {
+        return Ok(0.0);
+    }
+    let value = binomial(degree, i) * t.powi(i as i32) * (1.0 - t).powi((degree - i) as i32);
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(crate::Error::NonFinite { index: i, value })
+    }
 }
 
 /// The k-th forward difference Δᵏb₀ = Σᵢ (−1)^{k−i} C(k, i) bᵢ of

@@ -313,13 +313,30 @@ impl Line {
     /// within the scale-free [`INCIDENCE_TOLERANCE`].
     #[must_use]
     pub fn coincides(self, other: Line) -> bool {
+        self.coincides_within(other, INCIDENCE_TOLERANCE)
+    }
+
+    /// Whether two lines coincide within a caller's tolerance on the sine
+    /// of the angle between their Plücker 6-vectors.
+    ///
+    /// ```
+    /// use developable::{Line, Plane, Point};
+    /// use glam::DVec3;
+    /// let x_axis = Line::from_planes(Plane::XY, Plane::ZX).unwrap();
+    /// // A line through the origin turned by 1e-6 rad.
+    /// let q = Point::from_cartesian(DVec3::new(1.0, 1e-6, 0.0)).unwrap();
+    /// let turned = Line::from_points(Point::ORIGIN, q).unwrap();
+    /// assert!(x_axis.coincides_within(turned, 1e-5) && !x_axis.coincides_within(turned, 1e-7));
+    /// ```
+    #[must_use]
+    pub fn coincides_within(self, other: Line, tol: f64) -> bool {
         // sin∠ = ‖â − (â·b̂)·b̂‖, accurate near 0 (unlike √(1 − cos²)).
         let (na, nb) = (self.norm(), other.norm());
         let a = self.plucker().map(|x| x / na);
         let b = other.plucker().map(|x| x / nb);
         let dot: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
         let sin2: f64 = a.iter().zip(&b).map(|(x, y)| (x - dot * y).powi(2)).sum();
-        sin2.sqrt() <= INCIDENCE_TOLERANCE
+        sin2.sqrt() <= tol
     }
 
     /// Two distinct points of the line: the finite point nearest the origin
