@@ -150,7 +150,7 @@ fn main() -> Result<(), Error> {
         DVec4::new(0.3, 0.0, 1.0, 0.1),
         DVec4::new(0.5, -1.0, 0.0, 1.0),
     ))?;
-    let mapped = u.transformed(&m);
+    let mapped = u.transformed(&m)?;
     let (mut e1, mut e2, mut e3) = (0.0_f64, 0.0_f64, 0.0_f64);
     for t in samples(60) {
         let v = u.eval_homogeneous(t)?;

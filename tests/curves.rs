@@ -61,7 +61,9 @@ fn check_bernstein_sum<E: Element>(c: &RationalBezier<E>, extra: f64) -> Result<
     let mut ts = params(c);
     ts.push(extra);
     for t in ts {
-        let direct = (0..=m).fold(DVec4::ZERO, |acc, i| acc + bernstein(m, i, t).unwrap() * b[i]);
+        let direct = (0..=m).fold(DVec4::ZERO, |acc, i| {
+            acc + bernstein(m, i, t).unwrap() * b[i]
+        });
         let v = c.eval_homogeneous(t)?;
         prop_assert!(
             (v - direct).length() <= tol,
@@ -1059,22 +1061,22 @@ proptest! {
 
     #[test]
     fn projective_invariance_bezier_points(c in bezier::<Point>(), map in projectivity(), h in plane()) {
-        check_invariance(&c, &c.transformed(&map), &map, h)?;
+        check_invariance(&c, &c.transformed(&map)?, &map, h)?;
     }
 
     #[test]
     fn projective_invariance_bezier_planes(c in bezier::<Plane>(), map in projectivity(), h in point()) {
-        check_invariance(&c, &c.transformed(&map), &map, h)?;
+        check_invariance(&c, &c.transformed(&map)?, &map, h)?;
     }
 
     #[test]
     fn projective_invariance_bspline_points(c in bspline::<Point>(), map in projectivity(), h in plane()) {
-        check_invariance(&c, &c.transformed(&map), &map, h)?;
+        check_invariance(&c, &c.transformed(&map)?, &map, h)?;
     }
 
     #[test]
     fn projective_invariance_bspline_planes(c in bspline::<Plane>(), map in projectivity(), h in point()) {
-        check_invariance(&c, &c.transformed(&map), &map, h)?;
+        check_invariance(&c, &c.transformed(&map)?, &map, h)?;
     }
 
     /// Lines built from the curves are mapped too: the tangent line of the
@@ -1090,18 +1092,19 @@ proptest! {
         for (a, b, what) in [(c.domain().0, c.domain().1, "tangent"), (u.domain().0, u.domain().1, "generator")] {
             let t = a + s * (b - a);
             let (line, image_line, pen) = if what == "tangent" {
-                (c.tangent_line(t), c.transformed(&map).tangent_line(t), c.penultimate(t)?)
+                (c.tangent_line(t), c.transformed(&map)?.tangent_line(t), c.penultimate(t)?)
             } else {
-                (u.generator(t), u.transformed(&map).generator(t), u.penultimate(t)?)
+                (u.generator(t), u.transformed(&map)?.generator(t), u.penultimate(t)?)
             };
             // Skip nearly coincident penultimate elements: the line through
             // them is ill-conditioned (error ∝ ε/sin), and Line::coincides
             // has a fixed 1e-9 tolerance.
             prop_assume!(projective_distance(pen[0], pen[1]) >= 1e-2);
             let (line, image_line) = (line?, image_line?);
+            let mapped = line.transformed(&map);
             prop_assert!(
-                line.transformed(&map).coincides(image_line),
-                "{what} at {t}: {:?} vs {:?}", line.transformed(&map), image_line
+                mapped.is_some_and(|l| l.coincides(image_line)),
+                "{what} at {t}: {:?} vs {:?}", mapped, image_line
             );
         }
     }

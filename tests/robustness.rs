@@ -1161,7 +1161,7 @@ fn exercise_primitives(r: &Raw, audit: &mut Audit) {
             let _ = l.coincides(*k);
         }
         for m in &maps {
-            audit.value("Line::transformed", l.transformed(m));
+            audit.some("Line::transformed", l.transformed(m));
         }
     }
     for m in &maps {
@@ -1296,7 +1296,7 @@ fn exercise_bezier<E: Element>(c: &RationalBezier<E>, r: &Raw, audit: &mut Audit
     audit.ok("osculating_conic_at_start", c.osculating_conic_at_start());
     audit.ok("osculating_conic_at_end", c.osculating_conic_at_end());
     if let Ok(map) = Projectivity::try_new(r.mat(8)) {
-        audit.value("transformed", c.transformed(&map));
+        audit.ok("transformed", c.transformed(&map));
     }
     let elements: Vec<E> = c.elements().collect();
     let frames: Vec<E> = (0..elements.len().saturating_sub(1))
@@ -1328,7 +1328,7 @@ fn exercise_bspline<E: Element>(c: &RationalBSpline<E>, r: &Raw, audit: &mut Aud
         audit.ok("osculating_conic", c.osculating_conic(t));
     }
     if let Ok(map) = Projectivity::try_new(r.mat(8)) {
-        audit.value("transformed", c.transformed(&map));
+        audit.ok("transformed", c.transformed(&map));
     }
     let elements: Vec<E> = c.elements().collect();
     let frames: Vec<E> = (0..elements.len().saturating_sub(1))

@@ -266,25 +266,21 @@ impl<E: Element> RationalBezier<E> {
     }
 
     /// The image under a projective map (points `M·Bᵢ`, planes `M⁻ᵀ·Bᵢ`):
-    /// the curve of the images, with the same parameterization.
+    /// the curve of the images, with the same parameterization. The control
+    /// vectors are divided by one common factor first (which leaves the
+    /// curve unchanged), so the images cannot overflow; errors only if an
+    /// image underflows to zero.
     ///
     /// ```
     /// use developable::{Element, Point, Projectivity, RationalBezier, RationalCurve};
     /// use glam::{DVec3, DVec4};
     /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
     /// let map = Projectivity::translation(DVec3::Y).unwrap();
-    /// let moved = c.transformed(&map);
+    /// let moved = c.transformed(&map).unwrap();
     /// assert!(moved.eval(0.4).unwrap().coincides(map.apply(c.eval(0.4).unwrap())));
     /// ```
-    #[must_use]
-    pub fn transformed(&self, map: &Projectivity) -> Self {
-        let control = self
-            .control
-            .iter()
-            .map(|v| map.apply_vector::<E>(*v))
-            .collect();
-        // An invertible map keeps vectors non-zero; keep self on rounding to 0.
-        Self::try_new(control).unwrap_or_else(|_| self.clone())
+    pub fn transformed(&self, map: &Projectivity) -> Result<Self, Error> {
+        Self::try_new(super::map_control::<E>(&self.control, self.scale(), map))
     }
 }
 

@@ -479,6 +479,10 @@ impl<E: Element> RationalBSpline<E> {
     }
 
     /// The image under a projective map (points `M·Dᵢ`, planes `M⁻ᵀ·Dᵢ`).
+    /// The control vectors are divided by one common factor first (which
+    /// leaves the curve unchanged), so the images cannot overflow; errors
+    /// only if an image underflows to zero (control vectors whose sizes
+    /// differ by some 300 orders of magnitude).
     ///
     /// ```
     /// use developable::{Element, KnotVector, Plane, Projectivity, RationalBSpline, RationalCurve};
@@ -486,16 +490,13 @@ impl<E: Element> RationalBSpline<E> {
     /// let u = RationalBSpline::<Plane>::try_new(KnotVector::clamped_uniform(1, 2).unwrap(),
     ///     vec![DVec4::X, DVec4::Z]).unwrap();
     /// let map = Projectivity::rotation(DVec3::Y, 0.4).unwrap();
-    /// assert!(u.transformed(&map).eval(0.5).unwrap().coincides(map.apply(u.eval(0.5).unwrap())));
+    /// assert!(u.transformed(&map).unwrap().eval(0.5).unwrap().coincides(map.apply(u.eval(0.5).unwrap())));
     /// ```
-    #[must_use]
-    pub fn transformed(&self, map: &Projectivity) -> Self {
-        let control = self
-            .control
-            .iter()
-            .map(|v| map.apply_vector::<E>(*v))
-            .collect();
-        Self::try_new(self.knots.clone(), control).unwrap_or_else(|_| self.clone())
+    pub fn transformed(&self, map: &Projectivity) -> Result<Self, Error> {
+        Self::try_new(
+            self.knots.clone(),
+            super::map_control::<E>(&self.control, self.scale(), map),
+        )
     }
 }
 

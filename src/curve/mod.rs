@@ -87,3 +87,18 @@ fn check_finite_values(values: &[DVec4]) -> Result<(), Error> {
     }
     Ok(())
 }
+
+/// The images of control vectors under a projective map, after dividing
+/// them all by `scale` (a common factor, so the curve is unchanged).
+fn map_control<E: crate::Element>(
+    control: &[DVec4],
+    scale: f64,
+    map: &crate::Projectivity,
+) -> Vec<DVec4> {
+    let s = if scale > 0.0 && scale.is_finite() {
+        scale
+    } else {
+        1.0
+    };
+    control.iter().map(|v| E::map_vector(map, *v / s)).collect()
+}

@@ -378,7 +378,8 @@ impl Line {
     }
 
     /// The image of the line under a projective map (the join of the images
-    /// of two of its points).
+    /// of two of its points); `None` only if rounding makes the two images
+    /// coincide (a nearly singular map).
     ///
     /// ```
     /// use developable::{Line, Plane, Projectivity};
@@ -386,12 +387,12 @@ impl Line {
     /// let l = Line::from_planes(Plane::XY, Plane::ZX).unwrap();
     /// let t = Projectivity::translation(DVec3::new(0.0, 0.0, 2.0)).unwrap();
     /// let h = Plane::from_equation(0.0, 0.0, 1.0, -2.0).unwrap(); // z = 2
-    /// assert!(l.transformed(&t).lies_in(h));
+    /// assert!(l.transformed(&t).unwrap().lies_in(h));
     /// ```
     #[must_use]
-    pub fn transformed(self, map: &Projectivity) -> Line {
+    pub fn transformed(self, map: &Projectivity) -> Option<Line> {
         let (p, q) = self.points();
-        Line::from_points(map.apply_point(p), map.apply_point(q)).unwrap_or(self)
+        Line::from_points(map.apply_point(p), map.apply_point(q))
     }
 }
 
@@ -400,6 +401,13 @@ impl Line {
 /// lies in w = 0 for points / passes through the origin for planes), two
 /// vectors of the form `(e × b, 0)`.
 fn dual_pair(a: DVec3, b: DVec3) -> (DVec4, DVec4) {
+    // (a, b) is defined up to a factor: rescale so that a × b cannot overflow.
+    let m = a.abs().max_element().max(b.abs().max_element());
+    let (a, b) = if m > 0.0 && m.is_finite() {
+        (a / m, b / m)
+    } else {
+        (a, b)
+    };
     if a.length() > DEPENDENCE_TOLERANCE * b.length() {
         (a.cross(b).extend(a.length_squared()), a.extend(0.0))
     } else {
