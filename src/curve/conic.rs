@@ -5,7 +5,7 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 use super::{MAX_DEGREE, RationalBSpline, RationalBezier, RationalCurve};
-use crate::{Element, Error};
+use crate::{Element, Error, Plane};
 
 impl<E: Element> RationalBezier<E> {
     /// The special osculating conic at the start B₀ (eq. 4–5): the
@@ -94,6 +94,37 @@ impl<E: Element> RationalBezier<E> {
             let arg = |x: f64, y: f64| k.blossom(move |r| if r == 1 { x } else { y });
             RationalBezier::try_new(vec![arg(1.0, 1.0), arg(1.0, 2.0), arg(2.0, 2.0)])
         }
+    }
+}
+
+impl RationalBezier<Plane> {
+    /// The osculating quadratic cone of the developable along the generator
+    /// at t: the dual of the osculating conic, a dual quadratic (planes
+    /// B₀*, B₁*, (2(m−1)/m)·B₂* of the piece starting at t), touching the
+    /// surface to second order along that generator (§2, §4); see
+    /// [`RationalBezier::osculating_conic`].
+    ///
+    /// ```
+    /// use developable::{DualBezier, PlaneCurve, RationalCurve};
+    /// use glam::DVec4;
+    /// let u = DualBezier::try_new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
+    ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0)]).unwrap();
+    /// let cone = u.osculating_cone(0.3).unwrap();
+    /// // Its vertex is the point of regression at t, and it shares the generator.
+    /// let (v, r) = (cone.regression_point(0.0).unwrap(), u.regression_point(0.3).unwrap());
+    /// assert!((v.to_cartesian().unwrap() - r.to_cartesian().unwrap()).length() < 1e-14);
+    /// assert!(cone.generator(0.0).unwrap().coincides(u.generator(0.3).unwrap()));
+    /// ```
+    pub fn osculating_cone(&self, t: f64) -> Result<RationalBezier<Plane>, Error> {
+        self.osculating_conic(t)
+    }
+}
+
+impl RationalBSpline<Plane> {
+    /// The osculating quadratic cone along the generator at t (see
+    /// [`RationalBezier::osculating_cone`]).
+    pub fn osculating_cone(&self, t: f64) -> Result<RationalBezier<Plane>, Error> {
+        self.osculating_conic(t)
     }
 }
 

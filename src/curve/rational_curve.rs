@@ -215,6 +215,41 @@ pub trait RationalCurve {
         crate::developable::g1_continuation(self, ratio)
     }
 
+    /// The point λ of leg i of the projective control polygon (`MATH.md` §2,
+    /// Fig. 1 of the paper): the segment of the line DᵢDᵢ₊₁ that contains
+    /// the frame element,
+    ///
+    /// ```text
+    /// Pᵢ(λ) = (1 − λ)·Dᵢ + λ·Dᵢ₊₁,   λ ∈ [0, 1],   Pᵢ(½) ∝ Fᵢ
+    /// ```
+    ///
+    /// `None` for i not a leg, λ outside [0, 1] or a vanishing vector. For
+    /// planes the legs are the sectors of pencils that form the complete dual
+    /// control structure of a developable (Fig. 5).
+    ///
+    /// ```
+    /// use developable::{Element, Point, RationalBezier, RationalCurve};
+    /// use glam::{DVec3, DVec4};
+    /// let c = RationalBezier::<Point>::from_weighted(&[DVec3::ZERO, DVec3::X], &[1.0, 3.0]).unwrap();
+    /// assert!(c.leg_point(0, 0.5).unwrap().coincides(c.frame(0).unwrap()));
+    /// assert_eq!(c.leg_point(0, 1.0).unwrap().to_cartesian(), Some(DVec3::X));
+    /// assert!(c.leg_point(0, 1.5).is_none() && c.leg_point(1, 0.5).is_none());
+    /// ```
+    fn leg_point(&self, i: usize, lambda: f64) -> Option<Self::Element> {
+        if !(0.0..=1.0).contains(&lambda) {
+            return None;
+        }
+        let c = self.control_vectors();
+        let (a, b) = (*c.get(i)?, *c.get(i + 1)?);
+        let v = a.lerp(b, lambda);
+        if !(v.abs().max_element()
+            > DEPENDENCE_TOLERANCE * a.abs().max_element().max(b.abs().max_element()))
+        {
+            return None;
+        }
+        Self::Element::try_from_vector(v).ok()
+    }
+
     /// The number of sign changes of `H·D₀, …, H·Dₙ` for a dual element H
     /// (a plane for a point curve, a point for a plane curve), skipping
     /// values with `|H·Dᵢ| ≤ τ·‖H‖‖Dᵢ‖`, τ = [`DEPENDENCE_TOLERANCE`].
