@@ -180,6 +180,14 @@ pub enum Error {
         /// The knot value.
         knot: f64,
     },
+    /// A numeric argument is outside its allowed range (a row ratio or a
+    /// continuation ratio that is not positive and finite, say).
+    InvalidArgument {
+        /// Which argument, and what it must be.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
     /// Two buffers that must have equal lengths do not.
     BufferLength {
         /// Length required.
@@ -326,6 +334,7 @@ impl fmt::Display for Error {
                 f,
                 "knot {knot} has multiplicity equal to the degree: the generator jumps there (split the curve first)"
             ),
+            Error::InvalidArgument { what, value } => write!(f, "invalid {what}: {value}"),
             Error::BufferLength { expected, found } => {
                 write!(f, "buffer of length {found}, expected {expected}")
             }

@@ -77,13 +77,34 @@ pub trait PlaneCurve: RationalCurve<Element = Plane> {
     /// }
     /// ```
     fn classify(&self) -> Classification {
-        crate::developable::classify(self, CLASSIFICATION_TOLERANCE)
+        crate::developable::classify(self, CLASSIFICATION_TOLERANCE, None)
     }
 
     /// [`PlaneCurve::classify`] with a caller's tolerance on the singular
     /// value ratios σₖ/σ₁.
     fn classify_within(&self, tol: f64) -> Classification {
-        crate::developable::classify(self, tol)
+        crate::developable::classify(self, tol, None)
+    }
+
+    /// [`PlaneCurve::classify_within`] with the model's size (a length,
+    /// e.g. the extent of the patch that will be used) as the normalizing
+    /// length L of [`Classification`]: the planes count as passing through
+    /// one point when they miss it by less than about τ·L, and a vertex
+    /// farther than L/τ makes a cylinder.
+    ///
+    /// ```
+    /// use developable::{DevelopableKind, DualBezier, PlaneCurve};
+    /// use glam::DVec4;
+    /// // Planes through (0, 0, 1), one of them missing it by 1e-9.
+    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 1.0, -1.0),
+    ///     DVec4::new(0.0, 1.0, 1.0, -1.0), DVec4::new(-1.0, 0.0, 1.0, -1.0 + 1e-9),
+    ///     DVec4::new(0.0, -1.0, 1.0, -1.0)]).unwrap();
+    /// assert!(matches!(u.classify_with_size(1.0, 1e-6).kind, DevelopableKind::Cone(_)));
+    /// assert_eq!(u.classify_with_size(1.0, 1e-12).kind, DevelopableKind::Tangent);
+    /// ```
+    fn classify_with_size(&self, size: f64, tol: f64) -> Classification {
+        let size = (size > 0.0 && size.is_finite()).then_some(size);
+        crate::developable::classify(self, tol, size)
     }
 
     /// The convexity criterion of §4: the part of the surface between the

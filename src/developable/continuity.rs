@@ -131,8 +131,8 @@ pub(crate) fn g1_continuation<C: RationalCurve + ?Sized>(
     ratio: f64,
 ) -> Result<[C::Element; 2], Error> {
     if !(ratio > 0.0 && ratio.is_finite()) {
-        return Err(Error::NonFinite {
-            index: 0,
+        return Err(Error::InvalidArgument {
+            what: "continuation ratio (must be positive and finite)",
             value: ratio,
         });
     }

@@ -37,8 +37,8 @@ fn check_inputs(m: usize, alpha: Plane, beta: Plane, ratio: f64) -> Result<(), E
         });
     }
     if !(ratio > 0.0 && ratio.is_finite()) {
-        return Err(Error::NonFinite {
-            index: 0,
+        return Err(Error::InvalidArgument {
+            what: "row ratio (must be positive and finite)",
             value: ratio,
         });
     }
