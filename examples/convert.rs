@@ -100,11 +100,10 @@ fn build(d: &DevelopableInput) -> Result<Dual, String> {
     let e = |e: Error| e.to_string();
     match &d.knots {
         None => {
-            if control.len() != d.degree + 1 {
+            if control.len().checked_sub(1) != Some(d.degree) {
                 return Err(format!(
-                    "a Bézier developable of degree {} needs {} control planes, found {}",
+                    "a Bézier developable of degree {} needs degree + 1 control planes, found {}",
                     d.degree,
-                    d.degree + 1,
                     control.len()
                 ));
             }
@@ -125,9 +124,16 @@ fn build(d: &DevelopableInput) -> Result<Dual, String> {
     }
 }
 
-/// The coordinates, with the sign that makes the weight non-negative
-/// (X and −X are the same point).
+/// The coordinates of a control vector, as they are: flipping the sign of
+/// one control point of a rational net or curve would change the shape.
 fn array(v: DVec4) -> [f64; 4] {
+    v.to_array()
+}
+
+/// The coordinates of a single element (a point or a plane), with the sign
+/// that makes the last coordinate non-negative (X and −X are the same
+/// element).
+fn element_array(v: DVec4) -> [f64; 4] {
     if v.w < 0.0 {
         (-v).to_array()
     } else {
@@ -159,12 +165,15 @@ fn sample(
         .unwrap_or_else(|| generator.points());
     Ok(SampleOutput {
         t,
-        tangent_plane: array(tangent.homogeneous()),
-        generator: [array(p.homogeneous()), array(q.homogeneous())],
+        tangent_plane: element_array(tangent.homogeneous()),
+        generator: [
+            element_array(p.homogeneous()),
+            element_array(q.homogeneous()),
+        ],
         regression_point: u
             .regression_at(t)
             .ok()
-            .map(|x: Point| array(x.homogeneous())),
+            .map(|x: Point| element_array(x.homogeneous())),
     })
 }
 
@@ -222,8 +231,8 @@ fn run(text: &str) -> Result<String, String> {
     };
     let (kind, vertex) = match classification.kind {
         DevelopableKind::Tangent => ("tangent", None),
-        DevelopableKind::Cone(x) => ("cone", Some(array(x.homogeneous()))),
-        DevelopableKind::Cylinder(d) => ("cylinder", Some(array(d.extend(0.0)))),
+        DevelopableKind::Cone(x) => ("cone", Some(element_array(x.homogeneous()))),
+        DevelopableKind::Cylinder(d) => ("cylinder", Some(element_array(d.extend(0.0)))),
         // A single plane is the extreme case of a pencil: no surface.
         DevelopableKind::Pencil(_) | DevelopableKind::Plane(_) => ("pencil", None),
     };

@@ -747,10 +747,7 @@ fn g1_continuation_rejects_bad_ratios() {
     let u = general_cubic();
     for ratio in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         assert!(
-            matches!(
-                u.g1_continuation(ratio),
-                Err(Error::InvalidArgument { .. })
-            ),
+            matches!(u.g1_continuation(ratio), Err(Error::InvalidArgument { .. })),
             "ratio {ratio}"
         );
     }

@@ -266,10 +266,10 @@ impl<E: Element> RationalBezier<E> {
     }
 
     /// The image under a projective map (points `M·Bᵢ`, planes `M⁻ᵀ·Bᵢ`):
-    /// the curve of the images, with the same parameterization. The control
-    /// vectors are divided by one common factor first (which leaves the
-    /// curve unchanged), so the images cannot overflow; errors only if an
-    /// image underflows to zero.
+    /// the curve of the images, with the same parameterization. Control
+    /// vectors of extreme size (outside 1e±100) are divided by one common
+    /// factor first (which leaves the curve unchanged), so the images cannot
+    /// overflow; errors only if an image underflows to zero.
     ///
     /// ```
     /// use developable::{Element, Point, Projectivity, RationalBezier, RationalCurve};

@@ -217,7 +217,9 @@ impl<E: Element> RationalBSpline<E> {
     /// The curve is unchanged. Errors for t outside the domain, when the
     /// multiplicity would exceed its bound, and for t at a domain end of an
     /// unclamped curve ([`Error::EmptyEndSpan`]: the end span would be
-    /// empty; use [`RationalBSpline::clamped`] to clamp).
+    /// empty; use [`RationalBSpline::clamped`] to clamp), and for t so
+    /// close to a knot that the new span would be shorter than allowed
+    /// ([`Error::KnotSpanTooShort`]).
     ///
     /// ```
     /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
@@ -479,10 +481,10 @@ impl<E: Element> RationalBSpline<E> {
     }
 
     /// The image under a projective map (points `M·Dᵢ`, planes `M⁻ᵀ·Dᵢ`).
-    /// The control vectors are divided by one common factor first (which
-    /// leaves the curve unchanged), so the images cannot overflow; errors
-    /// only if an image underflows to zero (control vectors whose sizes
-    /// differ by some 300 orders of magnitude).
+    /// Control vectors of extreme size (outside 1e±100) are divided by one
+    /// common factor first (which leaves the curve unchanged), so the images
+    /// cannot overflow; errors only if an image underflows to zero (control
+    /// vectors whose sizes differ by some 300 orders of magnitude).
     ///
     /// ```
     /// use developable::{Element, KnotVector, Plane, Projectivity, RationalBSpline, RationalCurve};

@@ -60,10 +60,10 @@ impl<E: Element> RationalBezier<E> {
 
     /// An osculating conic at the parameter t, with the contact point at
     /// its parameter 0 and running in the curve's direction: the special
-    /// conic at the start of the piece [t, 1] for t ≤ ½; for t > ½ the
-    /// special conic at the end of [0, t], continued past the contact point
-    /// (subdivision, Remark 3.1; the longer piece keeps the digits — a short
-    /// piece has nearly equal control vectors).
+    /// conic (eq. 4–5) at the start of the piece [t, t + ½] of the curve's
+    /// polynomial (continued past 1 for t > ½; subdivision and Remark 3.1).
+    /// The fixed piece length keeps the digits — a short piece has nearly
+    /// equal control vectors — and makes the conic depend smoothly on t.
     ///
     /// ```
     /// use developable::{BezierCurve, PointCurve};
@@ -78,22 +78,22 @@ impl<E: Element> RationalBezier<E> {
     /// assert!((k.curvature(0.0).unwrap() - c.curvature(0.9).unwrap()).abs() < 1e-11);
     /// ```
     pub fn osculating_conic(&self, t: f64) -> Result<RationalBezier<E>, Error> {
-        if t == 0.0 {
-            return self.osculating_conic_at_start();
+        if !(0.0..=1.0).contains(&t) {
+            return Err(Error::ParameterOutOfDomain {
+                t,
+                start: 0.0,
+                end: 1.0,
+            });
         }
-        // Subdivide so that the piece keeps at least half the interval:
-        // a short piece has nearly equal control vectors and loses digits.
-        if t <= 0.5 {
-            self.segment(t, 1.0)?.osculating_conic_at_start()
-        } else {
-            // The end conic of [0, t] touches at its parameter 1; its
-            // continuation over [1, 2] (blossoms b(1,1), b(1,2), b(2,2)) is
-            // an arc of the same conic that starts at the contact point and
-            // runs forwards, like the one for t ≤ ½.
-            let k = self.segment(0.0, t)?.osculating_conic_at_end()?;
-            let arg = |x: f64, y: f64| k.blossom(move |r| if r == 1 { x } else { y });
-            RationalBezier::try_new(vec![arg(1.0, 1.0), arg(1.0, 2.0), arg(2.0, 2.0)])
-        }
+        // The piece [t, t + ½] of the polynomial curve (continued past 1 for
+        // t > ½): a fixed length keeps the digits (a short piece has nearly
+        // equal control vectors) and makes the conic depend smoothly on t.
+        let m = self.degree();
+        let end = t + 0.5;
+        let piece = (0..=m)
+            .map(|i| self.blossom(|r| if r <= m - i { t } else { end }))
+            .collect();
+        RationalBezier::try_new(piece)?.osculating_conic_at_start()
     }
 }
 

@@ -164,6 +164,13 @@ impl KnotVector {
     /// assert_eq!(u.knots(), &[0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]);
     /// ```
     pub fn clamped_uniform(degree: usize, count: usize) -> Result<KnotVector, Error> {
+        if degree == 0 || degree > MAX_DEGREE {
+            return Err(Error::Degree {
+                min: 1,
+                max: MAX_DEGREE,
+                found: degree,
+            });
+        }
         if count < degree + 1 {
             return Err(Error::Count {
                 what: "control elements (at least degree + 1)",
@@ -172,7 +179,15 @@ impl KnotVector {
             });
         }
         let spans = count - degree;
-        let mut knots = vec![0.0; degree + 1];
+        let mut knots = Vec::new();
+        if knots.try_reserve(count.saturating_add(degree + 1)).is_err() {
+            return Err(Error::Count {
+                what: "control elements (too many to allocate)",
+                expected: 0,
+                found: count,
+            });
+        }
+        knots.extend(std::iter::repeat_n(0.0, degree + 1));
         knots.extend((1..spans).map(|i| i as f64 / spans as f64));
         knots.extend(std::iter::repeat_n(1.0, degree + 1));
         KnotVector::try_new(knots, degree)
@@ -185,7 +200,7 @@ impl KnotVector {
     /// assert_eq!(KnotVector::bezier(1).unwrap().knots(), &[0.0, 0.0, 1.0, 1.0]);
     /// ```
     pub fn bezier(degree: usize) -> Result<KnotVector, Error> {
-        KnotVector::clamped_uniform(degree, degree + 1)
+        KnotVector::clamped_uniform(degree, degree.saturating_add(1))
     }
 
     /// The Bézier knot vector for a degree already known to be valid.

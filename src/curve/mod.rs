@@ -89,16 +89,29 @@ fn check_finite_values(values: &[DVec4]) -> Result<(), Error> {
 }
 
 /// The images of control vectors under a projective map, after dividing
-/// them all by `scale` (a common factor, so the curve is unchanged).
+/// them all by `scale` (a common factor, so the curve is unchanged) when it
+/// lies outside [1e-100, 1e100].
 fn map_control<E: crate::Element>(
     control: &[DVec4],
     scale: f64,
     map: &crate::Projectivity,
 ) -> Vec<DVec4> {
-    let s = if scale > 0.0 && scale.is_finite() {
-        scale
-    } else {
+    // Exactly M·Dᵢ while the vectors are of moderate size; one common
+    // factor otherwise, so that the images cannot overflow.
+    let s = if (1e-100..=1e100).contains(&scale) || !(scale > 0.0 && scale.is_finite()) {
         1.0
+    } else {
+        scale
     };
     control.iter().map(|v| E::map_vector(map, *v / s)).collect()
+}
+
+/// The value at s of the Bézier polynomial with the given raw control
+/// vectors (de Casteljau on a stack copy; the vectors may be zero).
+pub(crate) fn bezier_value(control: &[DVec4], s: f64) -> DVec4 {
+    let n = control.len();
+    kernel::with_copy(control, |pts| {
+        kernel::de_casteljau_steps(pts, n - 1, |_| s);
+        pts[0]
+    })
 }

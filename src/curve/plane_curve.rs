@@ -107,7 +107,8 @@ pub trait PlaneCurve: RationalCurve<Element = Plane> {
         crate::developable::classify(self, tol, size)
     }
 
-    /// The convexity criterion of §4: the part of the surface between the
+    /// A sufficient form of the convexity criterion of §4 (stricter than
+    /// the paper's wording, see below): the part of the surface between the
     /// half-spaces bounded by α and β is convex if the control planes, the
     /// frame planes, α and β support a convex polyhedron Π in which every
     /// line Dᵢ* ∩ Dᵢ₊₁* contains an edge. Implemented on the normalized

@@ -36,6 +36,13 @@ pub(crate) fn bernstein_roots(c: &[f64], a: f64, b: f64, scale: f64, out: &mut V
         *k = x / max;
     }
     let zero = DEPENDENCE_TOLERANCE * scale / max;
+    // Values at the rounding level of the inputs are zeros (a root exactly
+    // at a span end, say).
+    for k in coeffs.iter_mut().take(m + 1) {
+        if k.abs() <= zero {
+            *k = 0.0;
+        }
+    }
     if coeffs[0] == 0.0 {
         out.push(a);
     }

@@ -113,13 +113,14 @@ fn centre(units: &[DVec4]) -> DVec3 {
     if x.is_finite() { x } else { DVec3::ZERO }
 }
 
-/// Classifies control plane vectors with a singular value tolerance and,
-/// optionally, the model's size as the normalizing length L.
+/// Classifies control plane vectors with a singular value tolerance.
+#[cfg(test)]
 pub(crate) fn classify_vectors(control: &[DVec4], tol: f64) -> Classification {
     classify_scaled(control, tol, None)
 }
 
-/// [`classify_vectors`] with an optional caller's length L.
+/// Classifies control plane vectors with a singular value tolerance and,
+/// optionally, the model's size as the normalizing length L.
 pub(crate) fn classify_scaled(control: &[DVec4], tol: f64, size: Option<f64>) -> Classification {
     // Euclidean normalization V/‖n‖ (rescaled first, so nothing overflows);
     // planes at infinity keep (0, 0, 0, ±1).
@@ -139,10 +140,7 @@ pub(crate) fn classify_scaled(control: &[DVec4], tol: f64, size: Option<f64>) ->
     // L is floored at 8ε·S/τ with S = max(‖c‖, |d̂ᵢ|) the coordinates' own
     // scale: the shifted distances carry rounding errors of a few ε·S, which
     // must stay below τ·L (for a cone they are nothing but that noise).
-    let coordinates = finite
-        .iter()
-        .map(|u| u.w.abs())
-        .fold(c.length(), f64::max);
+    let coordinates = finite.iter().map(|u| u.w.abs()).fold(c.length(), f64::max);
     let length = match size {
         Some(l) => l,
         None => finite

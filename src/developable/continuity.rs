@@ -38,11 +38,12 @@ pub enum Continuity {
 /// with the scale-free tolerance [`INCIDENCE_TOLERANCE`]:
 ///
 /// ```text
-/// G⁰: X(1) ∝ Y(0);   G¹: equal unit tangents ±c′/‖c′‖;
+/// G⁰: X(1) ∝ Y(0);   G¹: equal unit tangents c′/‖c′‖ (same sense);
 /// G²: equal curvature vectors  k = (c″ − (c″·T)T)/‖c′‖²
 /// ```
 ///
-/// (regular joints only: where c′ = 0 the result stops at G⁰).
+/// (regular joints only: where X′ ∥ X the result stops at G⁰; the G¹
+/// test also asks for the same sense of traversal, so a fold is G⁰).
 ///
 /// ```
 /// use developable::{Continuity, DualBezier, RationalCurve, geometric_continuity};
@@ -70,6 +71,12 @@ where
     if !(projective_distance(x[0], y[0]) <= INCIDENCE_TOLERANCE) {
         return Continuity::None;
     }
+    // Regular joints only: X′ ∦ X (scale-free, independent of the
+    // parameter's scale).
+    let regular = |h: &[DVec4; 3]| projective_distance(h[0], h[1]) > DEPENDENCE_TOLERANCE;
+    if !(regular(&x) && regular(&y)) {
+        return Continuity::G0;
+    }
     // Chart: make the largest coordinate of the joint the weight.
     let k = (0..4)
         .max_by(|&i, &j| x[0][i].abs().total_cmp(&x[0][j].abs()))
@@ -79,8 +86,10 @@ where
         a.swap(k, 3);
         DVec4::from_array(a)
     };
+    // Each jet divided by its own largest modulus (one factor per curve,
+    // which leaves its geometry unchanged), so nothing overflows.
     let jet = |h: [DVec4; 3]| {
-        let scale = h[0].length();
+        let scale = h[0].abs().max_element();
         cartesian_from_homogeneous([
             chart(h[0] / scale),
             chart(h[1] / scale),
@@ -93,12 +102,14 @@ where
     };
     let tangent = |c: &[DVec3; 4]| {
         let s = c[1].length();
-        (s > DEPENDENCE_TOLERANCE * (1.0 + c[0].length())).then(|| c[1] / s)
+        (s > 0.0 && s.is_finite()).then(|| c[1] / s)
     };
     let (Some(tx), Some(ty)) = (tangent(&cx), tangent(&cy)) else {
         return Continuity::G0;
     };
-    if !(tx.cross(ty).length() <= INCIDENCE_TOLERANCE) {
+    // The same tangent line traversed the same way (a fold, where the
+    // second curve turns back, is not a smooth join).
+    if !(tx.cross(ty).length() <= INCIDENCE_TOLERANCE && tx.dot(ty) > 0.0) {
         return Continuity::G0;
     }
     let curvature = |c: &[DVec3; 4], t: DVec3| {

@@ -6,11 +6,10 @@
 
 use glam::DVec4;
 
-use super::products::{join_spans_raw, section_vectors};
+use super::products::{common_scale, join_spans_raw, section_vectors};
 use crate::curve::bernstein_roots;
 use crate::{
-    DualBSpline, DualBezier, Element, Error, KnotVector, MAX_DEGREE, Plane, RationalCurve,
-    RationalSurface,
+    DualBSpline, DualBezier, Element, Error, KnotVector, Plane, RationalCurve, RationalSurface,
 };
 
 /// Relative size below which a row vector at a root of its weight counts
@@ -29,35 +28,19 @@ struct Rows {
 }
 
 fn check_inputs(m: usize, alpha: Plane, beta: Plane, ratio: f64) -> Result<(), Error> {
-    if m < 2 || 2 * m - 2 > MAX_DEGREE {
-        return Err(Error::Degree {
-            min: 2,
-            max: MAX_DEGREE / 2 + 1,
-            found: m,
-        });
-    }
+    super::products::check_product_degree(m, 2, 2)?;
     if !(ratio > 0.0 && ratio.is_finite()) {
         return Err(Error::InvalidArgument {
             what: "row ratio (must be positive and finite)",
             value: ratio,
         });
     }
-    if alpha.coincides(beta) {
+    // Exact coincidence only (within rounding): the homogeneous angle of two
+    // planes far from the origin is tiny even when they are far apart.
+    if alpha.coincides_within(beta, crate::DEPENDENCE_TOLERANCE) {
         return Err(Error::CoincidentReferencePlanes);
     }
     Ok(())
-}
-
-/// The value of a Bézier vector polynomial at the local parameter s.
-fn bezier_value(b: &[DVec4], s: f64) -> DVec4 {
-    let mut pts = b.to_vec();
-    let n = pts.len();
-    for r in 1..n {
-        for i in 0..n - r {
-            pts[i] = pts[i].lerp(pts[i + 1], s);
-        }
-    }
-    pts[0]
 }
 
 /// The first parameter where a row's weight vanishes, and whether the
@@ -78,7 +61,7 @@ fn first_weight_root(pieces: &[(f64, f64, Vec<DVec4>)]) -> Option<(f64, bool)> {
             if best.is_some_and(|(t0, _)| t0 <= t) {
                 continue;
             }
-            let value = bezier_value(piece, (t - a) / (b - a));
+            let value = crate::curve::bezier_value(piece, (t - a) / (b - a));
             best = Some((t, value.length() <= BASE_POINT_TOLERANCE * scale));
         }
     }
@@ -172,8 +155,8 @@ impl DualBezier {
         ratio: f64,
     ) -> Result<RationalSurface, Error> {
         check_inputs(self.degree(), alpha, beta, ratio)?;
-        let b = self.control_vectors();
-        let row = |g: Plane| section_vectors(b, g.homogeneous());
+        let b = common_scale(self.control_vectors());
+        let row = |g: Plane| section_vectors(&b, g.homogeneous());
         let (a_row, b_row) = (row(alpha), row(beta));
         let p = a_row.len() - 1;
         finish(

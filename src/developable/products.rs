@@ -3,6 +3,23 @@
 
 use glam::DVec4;
 
+use crate::{Error, MAX_DEGREE};
+
+/// Checks that a dual curve of degree m yields a point curve of degree
+/// k·m − c (sections: 2m − 2, the line of regression: 3m − 6) of degree
+/// 1 … [`MAX_DEGREE`].
+pub(crate) fn check_product_degree(m: usize, k: usize, c: usize) -> Result<(), Error> {
+    let min = c / k + 1;
+    if m < min || k * m - c > MAX_DEGREE {
+        return Err(Error::Degree {
+            min,
+            max: (MAX_DEGREE + c) / k,
+            found: m,
+        });
+    }
+    Ok(())
+}
+
 use crate::curve::binomial;
 use crate::projective::wedge_vectors;
 
@@ -13,8 +30,12 @@ use crate::projective::wedge_vectors;
 /// P_k(γ) = 1/C(2m−2, k) · Σ_{i+j=k, 0≤i,j≤m−1} C(m−1, i)·C(m−1, j) · Bᵢ* ∧ Bⱼ₊₁* ∧ γ,   k = 0 … 2m−2
 /// ```
 ///
-/// Requires m ≥ 1 (m = 1 gives the single point B₀* ∧ B₁* ∧ γ).
+/// Requires m ≥ 1 (m = 1 gives the single point B₀* ∧ B₁* ∧ γ). The
+/// caller divides the control vectors by one common factor beforehand (see
+/// [`common_scale`]) so that the triple products cannot overflow.
 pub(crate) fn section_vectors(b: &[DVec4], gamma: DVec4) -> Vec<DVec4> {
+    // γ is used as given: its scale sets the ratio of the two rows of a
+    // conversion (eq. 12), which the caller controls.
     let m = b.len() - 1;
     let p = 2 * m - 2;
     let mut out = vec![DVec4::ZERO; p + 1];
@@ -37,6 +58,7 @@ pub(crate) fn section_vectors(b: &[DVec4], gamma: DVec4) -> Vec<DVec4> {
 /// ```text
 /// R_l = Σ_{i+j+k=l} C(m−2, i)·C(m−2, j)·C(m−2, k) / C(3m−6, l) · Bᵢ* ∧ Bⱼ₊₁* ∧ Bₖ₊₂*,   l = 0 … 3m−6
 /// ```
+/// (control vectors pre-scaled by one common factor, see [`common_scale`]).
 pub(crate) fn regression_vectors(b: &[DVec4]) -> Vec<DVec4> {
     let m = b.len() - 1;
     let a = m - 2;
@@ -56,6 +78,30 @@ pub(crate) fn regression_vectors(b: &[DVec4]) -> Vec<DVec4> {
     out
 }
 
+/// The factor that [`common_scale`] divides by: 1 while the largest
+/// modulus s of the control vectors lies in [1e-100, 1e100] (then a triple
+/// product stays within 1e±300 and the documented identities such as
+/// C = U ∧ U′ ∧ γ / m hold with the vectors as given), s otherwise.
+pub(crate) fn common_factor(control: &[DVec4]) -> f64 {
+    let s = control
+        .iter()
+        .map(|v| v.abs().max_element())
+        .fold(0.0_f64, f64::max);
+    if (1e-100..=1e100).contains(&s) || !(s > 0.0 && s.is_finite()) {
+        1.0
+    } else {
+        s
+    }
+}
+
+/// The control vectors divided by [`common_factor`] (one factor for all,
+/// so the curve is unchanged): products of three of them can then neither
+/// overflow nor underflow.
+pub(crate) fn common_scale(control: &[DVec4]) -> Vec<DVec4> {
+    let s = common_factor(control);
+    control.iter().map(|v| *v / s).collect()
+}
+
 /// Negates all vectors when their weights sum to a negative number: X and
 /// −X describe the same curve, and positive weights are what NURBS
 /// consumers expect. Apply to a whole curve, never to one span of it.
@@ -67,6 +113,14 @@ pub(crate) fn prefer_positive_weights(v: &mut [DVec4]) {
     }
 }
 
+/// A joined B-spline point curve before validation: its knot vector, raw
+/// control vectors (possibly zero) and the raw per-span Bézier points.
+pub(crate) struct JoinedSpans {
+    pub knots: crate::KnotVector,
+    pub control: Vec<DVec4>,
+    pub pieces: Vec<(f64, f64, Vec<DVec4>)>,
+}
+
 /// Per-span point curves computed from the Bézier pieces of a dual
 /// B-spline, joined over the clamped knot vector of the given degree whose
 /// interior knots have multiplicity `multiplicity(μ)` (μ: the knot's
@@ -76,12 +130,6 @@ pub(crate) fn prefer_positive_weights(v: &mut [DVec4]) {
 /// §4: the span-length factor) before joining. Returns the knot vector,
 /// the raw control vectors (possibly zero) and the raw per-span Bézier
 /// points with their spans.
-pub(crate) struct JoinedSpans {
-    pub knots: crate::KnotVector,
-    pub control: Vec<DVec4>,
-    pub pieces: Vec<(f64, f64, Vec<DVec4>)>,
-}
-
 pub(crate) fn join_spans_raw(
     curve: &crate::DualBSpline,
     degree: usize,
@@ -100,9 +148,12 @@ pub(crate) fn join_spans_raw(
     knots.extend(std::iter::repeat_n(b, degree + 1));
     let knots = KnotVector::try_new(knots, degree)?;
     let mut pieces = Vec::new();
+    // One common factor for all spans keeps the joined curve continuous.
+    let common = common_factor(curve.control_vectors());
     curve.visit_bezier_pieces(&mut |lo, hi, bezier| {
         let scale = (hi - lo).powi(power);
-        let vectors: Vec<DVec4> = piece(bezier).into_iter().map(|v| v / scale).collect();
+        let scaled: Vec<DVec4> = bezier.iter().map(|v| *v / common).collect();
+        let vectors: Vec<DVec4> = piece(&scaled).into_iter().map(|v| v / scale).collect();
         pieces.push((lo, hi, vectors));
     });
     let raw: Vec<&[DVec4]> = pieces.iter().map(|(_, _, v)| v.as_slice()).collect();

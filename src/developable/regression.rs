@@ -3,18 +3,11 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use super::products::{join_spans, prefer_positive_weights, regression_vectors};
-use crate::{BSplineCurve, BezierCurve, DualBSpline, DualBezier, Error, MAX_DEGREE, RationalCurve};
+use super::products::{common_scale, join_spans, prefer_positive_weights, regression_vectors};
+use crate::{BSplineCurve, BezierCurve, DualBSpline, DualBezier, Error, RationalCurve};
 
 fn check_degree(m: usize) -> Result<(), Error> {
-    if m < 3 || 3 * m - 6 > MAX_DEGREE {
-        return Err(Error::Degree {
-            min: 3,
-            max: MAX_DEGREE / 3 + 2,
-            found: m,
-        });
-    }
-    Ok(())
+    super::products::check_product_degree(m, 3, 6)
 }
 
 impl DualBezier {
@@ -45,7 +38,7 @@ impl DualBezier {
     /// ```
     pub fn line_of_regression(&self) -> Result<BezierCurve, Error> {
         check_degree(self.degree())?;
-        let mut r = regression_vectors(self.control_vectors());
+        let mut r = regression_vectors(&common_scale(self.control_vectors()));
         prefer_positive_weights(&mut r);
         BezierCurve::try_new(r)
     }

@@ -3,21 +3,14 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use super::products::{join_spans, prefer_positive_weights, section_vectors};
+use super::products::{common_scale, join_spans, prefer_positive_weights, section_vectors};
 use crate::{
-    BSplineCurve, BezierCurve, DualBSpline, DualBezier, Error, INCIDENCE_TOLERANCE, Line,
-    MAX_DEGREE, Plane, Point, RationalCurve,
+    BSplineCurve, BezierCurve, DualBSpline, DualBezier, Error, INCIDENCE_TOLERANCE, Line, Plane,
+    Point, RationalCurve,
 };
 
 fn check_degree(m: usize) -> Result<(), Error> {
-    if m < 2 || 2 * m - 2 > MAX_DEGREE {
-        return Err(Error::Degree {
-            min: 2,
-            max: MAX_DEGREE / 2 + 1,
-            found: m,
-        });
-    }
-    Ok(())
+    super::products::check_product_degree(m, 2, 2)
 }
 
 /// The control and frame lines of a planar section: γ ∩ Dᵢ* and γ ∩ Fᵢ*.
@@ -71,7 +64,7 @@ impl DualBezier {
     /// ```
     pub fn section(&self, gamma: Plane) -> Result<BezierCurve, Error> {
         check_degree(self.degree())?;
-        let mut c = section_vectors(self.control_vectors(), gamma.homogeneous());
+        let mut c = section_vectors(&common_scale(self.control_vectors()), gamma.homogeneous());
         prefer_positive_weights(&mut c);
         BezierCurve::try_new(c)
     }
@@ -218,7 +211,7 @@ pub fn two_view_traces(
     further: Point,
 ) -> Result<(Plane, Line, Line), Error> {
     use crate::Element;
-    if alpha.coincides(beta) {
+    if alpha.coincides_within(beta, crate::DEPENDENCE_TOLERANCE) {
         return Err(Error::CoincidentReferencePlanes);
     }
     let on = |plane: Plane, point: Point| plane.contains_within(point, INCIDENCE_TOLERANCE);

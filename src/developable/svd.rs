@@ -14,7 +14,6 @@ use glam::{DMat4, DVec4};
 /// the eigenvalues of `AᵀA` (error ε·σ₁² in σ²).
 pub(crate) fn singular_values(rows: &[DVec4]) -> ([f64; 4], [DVec4; 4]) {
     // Columns of A as vectors of length n, stored column-major.
-    let n = rows.len();
     let mut a: Vec<[f64; 4]> = rows.iter().map(|r| r.to_array()).collect();
     let mut v = DMat4::IDENTITY.to_cols_array_2d(); // v[col][row]
     for _sweep in 0..60 {
@@ -58,7 +57,6 @@ pub(crate) fn singular_values(rows: &[DVec4]) -> ([f64; 4], [DVec4; 4]) {
             (norm, DVec4::from_array(v[c]))
         })
         .collect();
-    let _ = n;
     pairs.sort_by(|x, y| y.0.total_cmp(&x.0));
     (
         [pairs[0].0, pairs[1].0, pairs[2].0, pairs[3].0],

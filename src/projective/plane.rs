@@ -135,7 +135,8 @@ impl Plane {
     /// ```
     #[must_use]
     pub fn is_at_infinity(self) -> bool {
-        self.normal().length() <= DEPENDENCE_TOLERANCE * self.0.length()
+        let v = super::rescaled(self.0);
+        v.truncate().length() <= DEPENDENCE_TOLERANCE * v.length()
     }
 
     /// The same plane with unit homogeneous vector `V/‖V‖`.

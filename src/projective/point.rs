@@ -130,7 +130,8 @@ impl Point {
     /// ```
     #[must_use]
     pub fn is_at_infinity(self) -> bool {
-        self.0.w.abs() <= DEPENDENCE_TOLERANCE * self.0.length()
+        let v = super::rescaled(self.0);
+        v.w.abs() <= DEPENDENCE_TOLERANCE * v.length()
     }
 
     /// The Cartesian point (x/w, y/w, z/w), or `None` at infinity

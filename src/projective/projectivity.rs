@@ -1,6 +1,6 @@
 //! Projective maps of P³.
 
-use glam::{DMat4, DVec3, DVec4};
+use glam::{DMat4, DVec3};
 
 use super::{DEPENDENCE_TOLERANCE, Element, Plane, Point};
 use crate::Error;
@@ -33,6 +33,30 @@ pub struct Projectivity {
     inverse: DMat4,
 }
 
+/// The largest modulus of an entry.
+fn largest_entry(m: DMat4) -> f64 {
+    [m.x_axis, m.y_axis, m.z_axis, m.w_axis]
+        .iter()
+        .map(|c| c.abs().max_element())
+        .fold(0.0_f64, f64::max)
+}
+
+/// The matrix divided by its largest modulus (λM is the same projective
+/// map); unchanged if that is zero or not finite.
+fn normalized(m: DMat4) -> DMat4 {
+    let largest = largest_entry(m);
+    if largest > 0.0 && largest.is_finite() {
+        DMat4::from_cols(
+            m.x_axis / largest,
+            m.y_axis / largest,
+            m.z_axis / largest,
+            m.w_axis / largest,
+        )
+    } else {
+        m
+    }
+}
+
 impl TryFrom<DMat4> for Projectivity {
     type Error = Error;
     /// See [`Projectivity::try_new`].
@@ -54,9 +78,10 @@ impl Projectivity {
         inverse: DMat4::IDENTITY,
     };
 
-    /// A general projective map from its matrix, stored scaled to largest
-    /// entry ±1 (λM is the same map). Errors when an entry is not finite,
-    /// or when the matrix is singular in the scale-free sense
+    /// A general projective map from its matrix (kept as given, with its
+    /// inverse; if the inverse is not representable, both are stored scaled,
+    /// λM being the same map). Errors when an entry is not finite, or when
+    /// the matrix is singular in the scale-free sense
     ///
     /// ```text
     /// |det M| ≤ τ · Π ‖columnᵢ‖,   τ = DEPENDENCE_TOLERANCE (1e-12)
@@ -76,36 +101,39 @@ impl Projectivity {
         {
             crate::error::check_finite(col, i)?;
         }
-        // A projective map is defined up to a factor: work with the matrix
-        // scaled to largest entry 1, so that neither the determinant nor the
-        // inverse over- or underflows for λ·M.
-        let largest = [matrix.x_axis, matrix.y_axis, matrix.z_axis, matrix.w_axis]
-            .iter()
-            .map(|c| c.abs().max_element())
-            .fold(0.0_f64, f64::max);
+        // A projective map is defined up to a factor: test singularity on
+        // the matrix scaled to largest entry 1, so that the determinant can
+        // neither over- nor underflow for λ·M.
+        let largest = largest_entry(matrix);
         if !(largest > 0.0) {
             return Err(Error::SingularMatrix { scaled_det: 0.0 });
         }
-        let matrix = DMat4::from_cols(
-            matrix.x_axis / largest,
-            matrix.y_axis / largest,
-            matrix.z_axis / largest,
-            matrix.w_axis / largest,
-        );
-        let scale = matrix.x_axis.length()
-            * matrix.y_axis.length()
-            * matrix.z_axis.length()
-            * matrix.w_axis.length();
-        let det = matrix.determinant();
-        let scaled_det = if scale > 0.0 { det / scale } else { 0.0 };
+        let unit = normalized(matrix);
+        let scale = unit.x_axis.length()
+            * unit.y_axis.length()
+            * unit.z_axis.length()
+            * unit.w_axis.length();
+        let det = unit.determinant();
+        let scaled_det = det / scale;
         if !(scaled_det.abs() > DEPENDENCE_TOLERANCE) || !det.is_finite() {
             return Err(Error::SingularMatrix { scaled_det });
         }
-        let inverse = matrix.inverse();
-        if !inverse.is_finite() {
+        let unit_inverse = unit.inverse();
+        if !unit_inverse.is_finite() {
             return Err(Error::SingularMatrix { scaled_det });
         }
-        Ok(Projectivity { matrix, inverse })
+        // Keep M as given and its true inverse M⁻¹ = (M/s)⁻¹/s when that is
+        // representable (so that apply_point is exactly M·X); otherwise
+        // the scaled pair, which is the same map.
+        let inverse = unit_inverse * (1.0 / largest);
+        Ok(if inverse.is_finite() && largest_entry(inverse) > 0.0 {
+            Projectivity { matrix, inverse }
+        } else {
+            Projectivity {
+                matrix: unit,
+                inverse: normalized(unit_inverse),
+            }
+        })
     }
 
     /// The translation by t.
@@ -150,7 +178,7 @@ impl Projectivity {
         Projectivity::try_new(DMat4::from_scale(s))
     }
 
-    /// The matrix M, scaled to largest entry ±1.
+    /// The matrix M.
     #[inline]
     #[must_use]
     pub fn matrix(&self) -> DMat4 {
@@ -193,20 +221,20 @@ impl Projectivity {
     /// ```
     #[must_use]
     pub fn then(&self, next: &Projectivity) -> Projectivity {
+        // The products as they are, unless their entries leave
+        // [1e-100, 1e100]: then rescaled to largest entry ±1 (a projective
+        // map is defined up to a factor), so long chains neither over- nor
+        // underflow.
+        let tame = |m: DMat4| {
+            if (1e-100..=1e100).contains(&largest_entry(m)) {
+                m
+            } else {
+                normalized(m)
+            }
+        };
         Projectivity {
-            matrix: next.matrix * self.matrix,
-            inverse: self.inverse * next.inverse,
-        }
-    }
-
-    /// Applies the map to a raw vector of the given kind, rescaling the
-    /// input first if the product would overflow.
-    pub(crate) fn apply_vector<E: Element>(&self, v: DVec4) -> DVec4 {
-        let image = E::map_vector(self, v);
-        if image.is_finite() {
-            image
-        } else {
-            E::map_vector(self, v / v.abs().max_element())
+            matrix: tame(next.matrix * self.matrix),
+            inverse: tame(self.inverse * next.inverse),
         }
     }
 
@@ -233,16 +261,25 @@ impl Projectivity {
     /// ```
     #[must_use]
     pub fn apply<E: Element>(&self, element: E) -> E {
-        let v = self.apply_vector::<E>(element.vector());
-        // An invertible map sends a non-zero vector to a non-zero one; the
-        // fallback only guards against rounding to zero in extreme cases.
-        E::try_from_vector(v).unwrap_or(element)
+        // M·X as it is; if that overflows, the same with X rescaled to
+        // largest modulus 1 (the same element). An invertible map that
+        // passed the scale-free singularity test keeps the image non-zero,
+        // so the fallback is unreachable for maps built by this type.
+        let v = element.vector();
+        let image = E::map_vector(self, v);
+        let image = if image.is_finite() {
+            image
+        } else {
+            E::map_vector(self, super::rescaled(v))
+        };
+        E::try_from_vector(image).unwrap_or(element)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::DVec4;
 
     #[test]
     fn incidence_is_kept() {
