@@ -15,8 +15,17 @@ use glam::DVec4;
 ///
 /// i.e. the angle between the vector X and the hyperplane V^⊥ of ℝ⁴ is at
 /// most about 1e-9 rad. It tolerates the rounding of long chains of
-/// evaluations on data of moderate size and is far below any geometric
-/// feature a CAD user models.
+/// evaluations on data of moderate size.
+///
+/// The test is projective, not Euclidean: for a finite point at distance r
+/// from the origin and a plane at distance D from it, it accepts a
+/// Euclidean distance up to about τ·√(1 + r²)·√(1 + D²) (lengths in model
+/// units). Near the origin that is 1e-9 units; a model placed 10⁵ units
+/// away (a hull in millimetres) gets about 10 units. Keep models near the
+/// origin — translate them there, every construction commutes with the
+/// translation — or, for Euclidean questions, compare
+/// [`Plane::signed_distance`](crate::Plane::signed_distance) with a
+/// tolerance of your own.
 ///
 /// ```
 /// use developable::{INCIDENCE_TOLERANCE, Plane, Point};
