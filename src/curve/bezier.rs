@@ -98,6 +98,13 @@ impl<E: Element> RationalBezier<E> {
 
     /// A curve whose control vectors are the elements' vectors as given
     /// (their scales act as weights).
+    ///
+    /// ```
+    /// use developable::{Plane, RationalBezier, RationalCurve};
+    /// let u = RationalBezier::from_elements(&[Plane::XY, Plane::YZ]).unwrap();
+    /// assert_eq!(u.degree(), 1);
+    /// assert!(u.eval(0.5).unwrap().homogeneous().x > 0.0);
+    /// ```
     pub fn from_elements(elements: &[E]) -> Result<Self, Error> {
         Self::try_new(elements.iter().map(|e| e.vector()).collect())
     }
@@ -125,6 +132,14 @@ impl<E: Element> RationalBezier<E> {
     }
 
     /// The control elements (the projective points or planes Bᵢ).
+    ///
+    /// ```
+    /// use developable::{Point, RationalBezier};
+    /// use glam::DVec3;
+    /// let c = RationalBezier::<Point>::from_weighted(&[DVec3::ZERO, DVec3::X], &[2.0, 1.0]).unwrap();
+    /// let pts: Vec<_> = c.elements().map(|p| p.to_cartesian().unwrap()).collect();
+    /// assert_eq!(pts, vec![DVec3::ZERO, DVec3::X]);
+    /// ```
     pub fn elements(&self) -> impl ExactSizeIterator<Item = E> + '_ {
         self.control
             .iter()

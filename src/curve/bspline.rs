@@ -104,6 +104,13 @@ impl<E: Element> RationalBSpline<E> {
     }
 
     /// A curve whose control vectors are the elements' vectors as given.
+    ///
+    /// ```
+    /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
+    /// let u = RationalBSpline::from_elements(KnotVector::clamped_uniform(1, 3).unwrap(),
+    ///     &[Plane::XY, Plane::YZ, Plane::ZX]).unwrap();
+    /// assert_eq!(u.eval(0.5).unwrap(), Plane::YZ); // interpolates the middle plane at its knot
+    /// ```
     pub fn from_elements(knots: KnotVector, elements: &[E]) -> Result<Self, Error> {
         Self::try_new(knots, elements.iter().map(|e| e.vector()).collect())
     }
@@ -179,12 +186,26 @@ impl<E: Element> RationalBSpline<E> {
     }
 
     /// The knot vector.
+    ///
+    /// ```
+    /// use developable::{KnotVector, Plane, RationalBSpline};
+    /// let k = KnotVector::clamped_uniform(2, 4).unwrap();
+    /// let u = RationalBSpline::from_elements(k.clone(), &[Plane::XY, Plane::YZ, Plane::ZX, Plane::XY]).unwrap();
+    /// assert_eq!(u.knots(), &k);
+    /// ```
     #[must_use]
     pub fn knots(&self) -> &KnotVector {
         &self.knots
     }
 
     /// The control elements (the projective points or planes Dᵢ).
+    ///
+    /// ```
+    /// use developable::{Element, KnotVector, Plane, RationalBSpline};
+    /// let planes = [Plane::XY, Plane::YZ, Plane::ZX];
+    /// let u = RationalBSpline::from_elements(KnotVector::clamped_uniform(2, 3).unwrap(), &planes).unwrap();
+    /// assert!(u.elements().zip(planes).all(|(a, b)| a.coincides(b)));
+    /// ```
     pub fn elements(&self) -> impl ExactSizeIterator<Item = E> + '_ {
         self.control
             .iter()
@@ -356,6 +377,16 @@ impl<E: Element> RationalBSpline<E> {
     }
 
     /// The same curve with a clamped knot vector over the same domain.
+    ///
+    /// ```
+    /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
+    /// use glam::DVec4;
+    /// let knots = KnotVector::try_new(vec![0., 1., 2., 3., 4., 5.], 2).unwrap(); // unclamped, domain [2, 3]
+    /// let u = RationalBSpline::<Plane>::try_new(knots, vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+    /// let c = u.clamped().unwrap();
+    /// assert!(c.knots().is_clamped() && c.domain() == u.domain());
+    /// assert!((c.eval_homogeneous(2.5).unwrap() - u.eval_homogeneous(2.5).unwrap()).length() < 1e-15);
+    /// ```
     pub fn clamped(&self) -> Result<Self, Error> {
         if self.knots.is_clamped() {
             return Ok(self.clone());
@@ -366,6 +397,16 @@ impl<E: Element> RationalBSpline<E> {
 
     /// Splits the curve at an interior parameter into two clamped curves
     /// on [a, t] and [t, b].
+    ///
+    /// ```
+    /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
+    /// use glam::DVec4;
+    /// let u = RationalBSpline::<Plane>::try_new(KnotVector::clamped_uniform(2, 4).unwrap(),
+    ///     vec![DVec4::X, DVec4::Y, DVec4::Z, DVec4::new(1.0, 1.0, 0.0, 1.0)]).unwrap();
+    /// let (a, b) = u.split(0.3).unwrap();
+    /// assert_eq!((a.domain(), b.domain()), ((0.0, 0.3), (0.3, 1.0)));
+    /// assert!((a.eval_homogeneous(0.3).unwrap() - b.eval_homogeneous(0.3).unwrap()).length() < 1e-15);
+    /// ```
     pub fn split(&self, t: f64) -> Result<(Self, Self), Error> {
         let (a, b) = self.knots.domain();
         Ok((self.segment(a, t)?, self.segment(t, b)?))
@@ -568,6 +609,16 @@ impl<E: Element> RationalCurve for RationalBSpline<E> {
 impl RationalBSpline<Point> {
     /// A point curve from Cartesian control points and weights,
     /// Dᵢ = (ωᵢ·pᵢ, ωᵢ).
+    ///
+    /// ```
+    /// use developable::{KnotVector, PointCurve, RationalBSpline};
+    /// use glam::DVec3;
+    /// let c = RationalBSpline::from_weighted(KnotVector::clamped_uniform(1, 3).unwrap(),
+    ///     &[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0, 3.0, 1.0]).unwrap();
+    /// assert_eq!(c.point(0.5).unwrap(), DVec3::X);
+    /// assert!(RationalBSpline::from_weighted(KnotVector::clamped_uniform(1, 3).unwrap(),
+    ///     &[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0, 3.0]).is_err());
+    /// ```
     pub fn from_weighted(
         knots: KnotVector,
         points: &[DVec3],

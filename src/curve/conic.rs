@@ -115,6 +115,17 @@ impl RationalBezier<Plane> {
     /// assert!((v.to_cartesian().unwrap() - r.to_cartesian().unwrap()).length() < 1e-14);
     /// assert!(cone.generator(0.0).unwrap().coincides(u.generator(0.3).unwrap()));
     /// ```
+    ///
+    /// ```
+    /// use developable::{DualBSpline, KnotVector, PlaneCurve, RationalCurve};
+    /// use glam::DVec4;
+    /// let u = DualBSpline::try_new(KnotVector::clamped_uniform(3, 5).unwrap(), vec![
+    ///     DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
+    ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0),
+    ///     DVec4::new(-4.0, 1.0, 0.5, 1.0)]).unwrap();
+    /// let cone = u.osculating_cone(0.7).unwrap();
+    /// assert!(cone.generator(0.0).unwrap().coincides(u.generator(0.7).unwrap()));
+    /// ```
     pub fn osculating_cone(&self, t: f64) -> Result<RationalBezier<Plane>, Error> {
         self.osculating_conic(t)
     }

@@ -67,6 +67,13 @@ impl Level {
     }
 
     /// The vectors of this level, in order.
+    ///
+    /// ```
+    /// use developable::{DualBezier, RationalCurve};
+    /// use glam::DVec4;
+    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+    /// assert_eq!(u.level(0.5, 2).unwrap().as_slice(), &[u.eval_homogeneous(0.5).unwrap()]);
+    /// ```
     #[must_use]
     pub fn as_slice(&self) -> &[DVec4] {
         &self.data[..self.len]

@@ -211,12 +211,22 @@ impl KnotVector {
     }
 
     /// The knots.
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// assert_eq!(KnotVector::clamped_uniform(1, 3).unwrap().knots(), &[0.0, 0.0, 0.5, 1.0, 1.0]);
+    /// ```
     #[must_use]
     pub fn knots(&self) -> &[f64] {
         &self.knots
     }
 
     /// The degree m.
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// assert_eq!(KnotVector::clamped_uniform(3, 5).unwrap().degree(), 3);
+    /// ```
     #[must_use]
     pub fn degree(&self) -> usize {
         self.degree
@@ -224,12 +234,24 @@ impl KnotVector {
 
     /// The number n + 1 of control elements this vector serves
     /// (knot count − m − 1).
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// assert_eq!(u.control_count(), 8); // 11 knots − degree − 1
+    /// ```
     #[must_use]
     pub fn control_count(&self) -> usize {
         self.knots.len() - self.degree - 1
     }
 
     /// The parameter domain `[u_m, u_{n+1}]`.
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// let u = KnotVector::try_new(vec![0., 1., 2., 3., 4., 5.], 2).unwrap(); // unclamped
+    /// assert_eq!(u.domain(), (2.0, 3.0));
+    /// ```
     #[must_use]
     pub fn domain(&self) -> (f64, f64) {
         let n = self.control_count() - 1;
@@ -238,6 +260,12 @@ impl KnotVector {
 
     /// Whether both ends have multiplicity m + 1 (the curve interpolates
     /// its first and last control elements).
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// assert!(KnotVector::clamped_uniform(2, 5).unwrap().is_clamped());
+    /// assert!(!KnotVector::try_new(vec![0., 1., 2., 3., 4., 5.], 2).unwrap().is_clamped());
+    /// ```
     #[must_use]
     pub fn is_clamped(&self) -> bool {
         let (a, b) = self.domain();

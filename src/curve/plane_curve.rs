@@ -28,12 +28,28 @@ use crate::{Error, Line, Plane, Point, wedge};
 /// ```
 pub trait PlaneCurve: RationalCurve<Element = Plane> {
     /// The tangent plane U(t) (an alias of [`RationalCurve::eval`]).
+    ///
+    /// ```
+    /// use developable::{DualBezier, Plane, PlaneCurve};
+    /// use glam::DVec4;
+    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+    /// assert_eq!(u.tangent_plane(0.0).unwrap(), Plane::YZ);
+    /// ```
     fn tangent_plane(&self, t: f64) -> Result<Plane, Error> {
         self.eval(t)
     }
 
     /// The generator (ruling) at t: the line of the two planes of the
     /// penultimate step. Errors where they coincide.
+    ///
+    /// ```
+    /// use developable::{DualBezier, Plane, PlaneCurve};
+    /// use glam::DVec4;
+    /// // The first generator is the line of the first two control planes.
+    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    /// let g = u.generator(0.0).unwrap();
+    /// assert!(g.lies_in(Plane::YZ) && g.lies_in(Plane::ZX));
+    /// ```
     fn generator(&self, t: f64) -> Result<Line, Error> {
         let [a, b] = self.penultimate(t)?;
         let deg = || Error::Degenerate {
@@ -51,6 +67,14 @@ pub trait PlaneCurve: RationalCurve<Element = Plane> {
     /// three planes of the antepenultimate step (a cone's vertex; at
     /// infinity for a cylinder). Errors for degree 1 (a pencil of planes)
     /// and where the three planes share a line.
+    ///
+    /// ```
+    /// use developable::{DualBezier, PlaneCurve};
+    /// use glam::{DVec3, DVec4};
+    /// // D₀*, D₁*, D₂* meet in the first point of regression: here (0, 0, 1).
+    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    /// assert_eq!(u.regression_point(0.0).unwrap().to_cartesian(), Some(DVec3::Z));
+    /// ```
     fn regression_point(&self, t: f64) -> Result<Point, Error> {
         let [a, b, c] = self.antepenultimate(t)?;
         let deg = || Error::Degenerate {
@@ -82,6 +106,15 @@ pub trait PlaneCurve: RationalCurve<Element = Plane> {
 
     /// [`PlaneCurve::classify`] with a caller's tolerance on the singular
     /// value ratios σₖ/σ₁.
+    ///
+    /// ```
+    /// use developable::{DevelopableKind, DualBezier, PlaneCurve};
+    /// use glam::DVec4;
+    /// // Three planes through the z-axis, one tilted by 1e-7: a pencil within 1e-6.
+    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(1.0, 1.0, 1e-7, 0.0)]).unwrap();
+    /// assert!(matches!(u.classify_within(1e-6).kind, DevelopableKind::Pencil(_)));
+    /// assert!(!matches!(u.classify().kind, DevelopableKind::Pencil(_)));
+    /// ```
     fn classify_within(&self, tol: f64) -> Classification {
         crate::developable::classify(self, tol, None)
     }

@@ -31,6 +31,13 @@ use crate::{Error, Line, Plane, Point, wedge};
 /// ```
 pub trait PointCurve: RationalCurve<Element = Point> {
     /// The Cartesian point C(t); errors at a point at infinity.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, PointCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::new(2.0, 0.0, 0.0)], &[1.0, 1.0]).unwrap();
+    /// assert_eq!(c.point(0.25).unwrap(), DVec3::new(0.5, 0.0, 0.0));
+    /// ```
     fn point(&self, t: f64) -> Result<DVec3, Error> {
         Ok(self.cartesian_derivatives(t)?[0])
     }
@@ -59,6 +66,16 @@ pub trait PointCurve: RationalCurve<Element = Point> {
 
     /// The curvature κ(t) = ‖c′ × c″‖/‖c′‖³; errors at infinity or where
     /// c′ = 0.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, PointCurve};
+    /// use glam::DVec3;
+    /// // The parabola (2t, 2t², 0) = (x, x²/2): curvature 1 at the vertex.
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::new(2.0, 2.0, 0.0)], &[1.0; 3]).unwrap();
+    /// assert!((c.curvature(0.0).unwrap() - 1.0).abs() < 1e-15);
+    /// let line = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X], &[1.0; 2]).unwrap();
+    /// assert_eq!(line.curvature(0.5).unwrap(), 0.0);
+    /// ```
     fn curvature(&self, t: f64) -> Result<f64, Error> {
         let [_, d1, d2, _] = self.cartesian_derivatives(t)?;
         let speed = d1.length();

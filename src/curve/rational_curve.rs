@@ -33,33 +33,89 @@ pub trait RationalCurve {
     type Element: Element;
 
     /// The degree m.
+    ///
+    /// ```
+    /// use developable::{DualBezier, RationalCurve};
+    /// use glam::DVec4;
+    /// assert_eq!(DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap().degree(), 2);
+    /// ```
     fn degree(&self) -> usize;
 
     /// The parameter domain [a, b] ([0, 1] for Bézier curves).
+    ///
+    /// ```
+    /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
+    /// let u = RationalBSpline::from_elements(KnotVector::clamped_uniform(1, 2).unwrap(), &[Plane::XY, Plane::YZ])
+    ///     .unwrap().reparameterized(2.0, 5.0).unwrap();
+    /// assert_eq!(u.domain(), (2.0, 5.0));
+    /// ```
     fn domain(&self) -> (f64, f64);
 
     /// The homogeneous control vectors Dᵢ (normalized: the frame elements
     /// are Dᵢ + Dᵢ₊₁).
+    ///
+    /// ```
+    /// use developable::{BezierCurve, RationalCurve};
+    /// use glam::{DVec3, DVec4};
+    /// let c = BezierCurve::from_weighted(&[DVec3::X, DVec3::Y], &[2.0, 1.0]).unwrap();
+    /// assert_eq!(c.control_vectors(), &[DVec4::new(2.0, 0.0, 0.0, 2.0), DVec4::new(0.0, 1.0, 0.0, 1.0)]);
+    /// ```
     fn control_vectors(&self) -> &[DVec4];
 
     /// Writes the homogeneous derivatives C⁽ʲ⁾(t), j = 0 … `out.len()` − 1,
     /// into `out` (orders above the degree are zero). Errors for t outside
     /// the domain.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, RationalCurve};
+    /// use glam::{DVec3, DVec4};
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0; 3]).unwrap();
+    /// let mut d = [DVec4::ZERO; 3];
+    /// c.derivatives_into(0.5, &mut d).unwrap();
+    /// assert_eq!(d[1], DVec4::new(0.0, 1.0, 0.0, 0.0)); // 2·(B₂ − B₀)·½ + … = (0, 1, 0, 0)
+    /// assert!(c.derivatives_into(2.0, &mut d).is_err());
+    /// ```
     fn derivatives_into(&self, t: f64, out: &mut [DVec4]) -> Result<(), Error>;
 
     /// Writes level r (0 ≤ r ≤ m) of the de Casteljau / de Boor pyramid at
     /// t into `out[..m − r + 1]` and returns that length (errors for
     /// r > m or a short buffer). See [`RationalCurve::level`].
+    ///
+    /// ```
+    /// use developable::{BezierCurve, RationalCurve};
+    /// use glam::{DVec3, DVec4};
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0; 3]).unwrap();
+    /// let mut out = [DVec4::ZERO; 3];
+    /// assert_eq!(c.level_into(0.5, 1, &mut out).unwrap(), 2);
+    /// assert_eq!(out[0], DVec4::new(0.5, 0.0, 0.0, 1.0));
+    /// assert!(c.level_into(0.5, 0, &mut out[..2]).is_err()); // needs three slots
+    /// ```
     fn level_into(&self, t: f64, r: usize, out: &mut [DVec4]) -> Result<usize, Error>;
 
     /// Calls `visit(a, b, bezier)` for every non-empty span [a, b] of the
     /// domain with the span's Bézier control vectors (local parameter
     /// s = (t − a)/(b − a)), in order, without allocating.
+    ///
+    /// ```
+    /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
+    /// let u = RationalBSpline::from_elements(KnotVector::clamped_uniform(1, 3).unwrap(),
+    ///     &[Plane::XY, Plane::YZ, Plane::ZX]).unwrap();
+    /// let mut spans = Vec::new();
+    /// u.visit_bezier_pieces(&mut |a, b, piece| spans.push((a, b, piece.len())));
+    /// assert_eq!(spans, vec![(0.0, 0.5, 2), (0.5, 1.0, 2)]);
+    /// ```
     fn visit_bezier_pieces(&self, visit: &mut dyn FnMut(f64, f64, &[DVec4]));
 
     /// The largest modulus of a control vector coordinate, max ‖Dᵢ‖∞: the
     /// scale of the curve's homogeneous values, used by the scale-free
     /// tolerances (the maximum norm cannot overflow).
+    ///
+    /// ```
+    /// use developable::{BezierCurve, RationalCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::new(1.0, -3.0, 0.0), DVec3::X], &[2.0, 1.0]).unwrap();
+    /// assert_eq!(c.scale(), 6.0); // |2·(−3)|
+    /// ```
     #[must_use]
     fn scale(&self) -> f64 {
         self.control_vectors()
@@ -85,6 +141,16 @@ pub trait RationalCurve {
 
     /// The element C(t). Errors outside the domain and at a base point
     /// (‖C(t)‖∞ ≤ τ·[`scale`](RationalCurve::scale), τ = [`DEPENDENCE_TOLERANCE`]).
+    ///
+    /// ```
+    /// use developable::{BezierCurve, Error, RationalCurve};
+    /// use glam::{DVec3, DVec4};
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X], &[1.0, 1.0]).unwrap();
+    /// assert_eq!(c.eval(0.5).unwrap().to_cartesian(), Some(DVec3::new(0.5, 0.0, 0.0)));
+    /// // X and −X are the same point, but the curve between them passes through 0.
+    /// let b = BezierCurve::try_new(vec![DVec4::W, -DVec4::W]).unwrap();
+    /// assert_eq!(b.eval(0.5), Err(Error::BasePoint { t: 0.5 }));
+    /// ```
     fn eval(&self, t: f64) -> Result<Self::Element, Error> {
         let v = self.eval_homogeneous(t)?;
         if !(v.abs().max_element() > DEPENDENCE_TOLERANCE * self.scale()) {
@@ -142,6 +208,14 @@ pub trait RationalCurve {
     /// m − r + 1 vectors spanning, at r = m − 1, the tangent of a point
     /// curve or the generator of a plane curve, and at r = m − 2 its
     /// osculating plane or point of regression.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, RationalCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0; 3]).unwrap();
+    /// assert_eq!(c.level(0.3, 0).unwrap().as_slice(), c.control_vectors());
+    /// assert!(c.level(0.3, 3).is_err());
+    /// ```
     fn level(&self, t: f64, r: usize) -> Result<Level, Error> {
         let mut data = [DVec4::ZERO; super::MAX_DEGREE + 1];
         let len = self.level_into(t, r, &mut data)?;
@@ -150,6 +224,15 @@ pub trait RationalCurve {
 
     /// The two vectors of the penultimate step (level m − 1): for points
     /// they span the tangent line, for planes the generator (`MATH.md` §2).
+    ///
+    /// ```
+    /// use developable::{BezierCurve, RationalCurve};
+    /// use glam::DVec3;
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0; 3]).unwrap();
+    /// // At t = 0 the penultimate points are the first two control points.
+    /// let [a, b] = c.penultimate(0.0).unwrap();
+    /// assert_eq!([a, b], [c.control_vectors()[0], c.control_vectors()[1]]);
+    /// ```
     fn penultimate(&self, t: f64) -> Result<[DVec4; 2], Error> {
         let mut out = [DVec4::ZERO; 2];
         self.level_into(t, self.degree() - 1, &mut out)?;
@@ -159,6 +242,14 @@ pub trait RationalCurve {
     /// The three vectors of the antepenultimate step (level m − 2): for
     /// points they span the osculating plane, for planes they meet in the
     /// point of regression. Errors for degree 1.
+    ///
+    /// ```
+    /// use developable::{DualBezier, RationalCurve};
+    /// use glam::DVec4;
+    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+    /// assert_eq!(u.antepenultimate(1.0).unwrap(), [DVec4::X, DVec4::Y, DVec4::Z]);
+    /// assert!(DualBezier::try_new(vec![DVec4::X, DVec4::Y]).unwrap().antepenultimate(0.5).is_err());
+    /// ```
     fn antepenultimate(&self, t: f64) -> Result<[DVec4; 3], Error> {
         let m = self.degree();
         if m < 2 {

@@ -44,6 +44,15 @@ pub enum DevelopableKind {
 
 impl DevelopableKind {
     /// "plane", "pencil", "cone", "cylinder" or "tangent".
+    ///
+    /// ```
+    /// use developable::{DevelopableKind, DualBezier, PlaneCurve};
+    /// use glam::DVec4;
+    /// let u = DualBezier::try_new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
+    ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0)]).unwrap();
+    /// assert_eq!(u.classify().kind.name(), "tangent");
+    /// assert_eq!(DevelopableKind::Tangent.name(), "tangent");
+    /// ```
     #[must_use]
     pub fn name(&self) -> &'static str {
         match self {

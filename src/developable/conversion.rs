@@ -148,6 +148,20 @@ impl DualBezier {
     /// [`DualBezier::to_tensor_product`] with the β row scaled by λ > 0
     /// (the paper's remark after eq. 12: the ratio of the two rows only
     /// reparameterizes the generators, u ↦ λu/((1 − u) + λu)).
+    ///
+    /// ```
+    /// use developable::{DualBezier, Plane};
+    /// use glam::DVec4;
+    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
+    ///     DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
+    /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
+    /// let (a, b) = (u.to_tensor_product(Plane::XY, beta).unwrap(),
+    ///     u.to_tensor_product_with_ratio(Plane::XY, beta, 3.0).unwrap());
+    /// // Same generator, other point on it: u = ¼ with λ = 3 is u = ½ with λ = 1.
+    /// let (p, q) = (a.point(0.4, 0.5).unwrap(), b.point(0.4, 0.25).unwrap());
+    /// assert!((p - q).length() < 1e-14);
+    /// assert!(u.to_tensor_product_with_ratio(Plane::XY, beta, -1.0).is_err());
+    /// ```
     pub fn to_tensor_product_with_ratio(
         &self,
         alpha: Plane,
@@ -201,7 +215,19 @@ impl DualBSpline {
         self.to_tensor_product_with_ratio(alpha, beta, 1.0)
     }
 
-    /// [`DualBSpline::to_tensor_product`] with the β row scaled by λ > 0.
+    /// [`DualBSpline::to_tensor_product`] with the β row scaled by λ > 0
+    /// (see [`DualBezier::to_tensor_product_with_ratio`]).
+    ///
+    /// ```
+    /// use developable::{DualBSpline, KnotVector, Plane};
+    /// use glam::DVec4;
+    /// let u = DualBSpline::try_new(KnotVector::clamped_uniform(2, 4).unwrap(), vec![
+    ///     DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
+    ///     DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::new(-0.2, -1.0, 0.3, -1.0)]).unwrap();
+    /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
+    /// let s = u.to_tensor_product_with_ratio(Plane::XY, beta, 2.0).unwrap();
+    /// assert!((s.point(0.6, 1.0).unwrap().z - 0.5).abs() < 1e-15); // row u = 1 lies in β
+    /// ```
     pub fn to_tensor_product_with_ratio(
         &self,
         alpha: Plane,

@@ -81,6 +81,15 @@ impl DualBezier {
     /// assert_eq!((lines.len(), frames.len()), (2, 1));
     /// assert!(lines[0].lies_in(Plane::XY) && lines[0].lies_in(Plane::YZ));
     /// ```
+    ///
+    /// ```
+    /// use developable::{DualBSpline, KnotVector, Plane};
+    /// let u = DualBSpline::from_elements(KnotVector::clamped_uniform(1, 3).unwrap(),
+    ///     &[Plane::YZ, Plane::ZX, Plane::from_equation(1.0, 1.0, 0.0, -1.0).unwrap()]).unwrap();
+    /// let (lines, frames) = u.section_lines(Plane::XY).unwrap();
+    /// assert_eq!((lines.len(), frames.len()), (3, 2));
+    /// assert!(lines.iter().chain(&frames).all(|l| l.lies_in(Plane::XY)));
+    /// ```
     pub fn section_lines(&self, gamma: Plane) -> Result<(Vec<Line>, Vec<Line>), Error> {
         section_lines_of(self.control_vectors(), gamma)
     }

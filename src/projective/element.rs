@@ -53,20 +53,55 @@ pub trait Element: Copy + Debug + PartialEq + sealed::Sealed + 'static {
     const KIND: &'static str;
 
     /// The homogeneous vector (weight last for points, (a, b, c, d) for planes).
+    ///
+    /// ```
+    /// use developable::{Element, Plane};
+    /// assert_eq!(Plane::XY.vector(), glam::DVec4::Z);
+    /// ```
     fn vector(self) -> DVec4;
 
     /// Wraps a vector; errors when it is zero or not finite.
+    ///
+    /// ```
+    /// use developable::{Element, Point};
+    /// use glam::DVec4;
+    /// assert_eq!(<Point as Element>::try_from_vector(DVec4::W).unwrap(), Point::ORIGIN);
+    /// assert!(<Point as Element>::try_from_vector(DVec4::ZERO).is_err());
+    /// ```
     fn try_from_vector(v: DVec4) -> Result<Self, Error>;
 
     /// The action of a projective map on a vector of this kind.
+    ///
+    /// ```
+    /// use developable::{Element, Plane, Point, Projectivity};
+    /// use glam::{DVec3, DVec4};
+    /// let t = Projectivity::translation(DVec3::Z).unwrap();
+    /// assert_eq!(<Point as Element>::map_vector(&t, DVec4::W), DVec4::new(0.0, 0.0, 1.0, 1.0));
+    /// assert_eq!(<Plane as Element>::map_vector(&t, DVec4::Z), DVec4::new(0.0, 0.0, 1.0, -1.0));
+    /// ```
     fn map_vector(map: &Projectivity, v: DVec4) -> DVec4;
 
     /// The image under a projective map.
+    ///
+    /// ```
+    /// use developable::{Element, Point, Projectivity};
+    /// use glam::DVec3;
+    /// let t = Projectivity::translation(DVec3::X).unwrap();
+    /// assert_eq!(Point::ORIGIN.transformed(&t).to_cartesian(), Some(DVec3::X));
+    /// ```
     #[must_use]
     fn transformed(self, map: &Projectivity) -> Self;
 
     /// The incidence form `self · other`; zero when the element lies on
     /// its dual (a point on a plane, a plane through a point).
+    ///
+    /// ```
+    /// use developable::{Element, Plane, Point};
+    /// use glam::DVec3;
+    /// let p = Point::from_cartesian(DVec3::new(0.0, 0.0, 2.0)).unwrap();
+    /// assert_eq!(p.incidence(Plane::XY), 2.0); // z·w
+    /// assert_eq!(Plane::XY.incidence(p), 2.0);
+    /// ```
     #[inline]
     #[must_use]
     fn incidence(self, other: Self::Dual) -> f64 {
@@ -74,6 +109,13 @@ pub trait Element: Copy + Debug + PartialEq + sealed::Sealed + 'static {
     }
 
     /// Scale-free incidence test `|V·X| ≤ tol·‖V‖·‖X‖`.
+    ///
+    /// ```
+    /// use developable::{Element, Plane, Point};
+    /// use glam::DVec3;
+    /// let p = Point::from_cartesian(DVec3::new(1.0, 0.0, 1e-6)).unwrap();
+    /// assert!(p.is_incident_within(Plane::XY, 1e-5) && !p.is_incident_within(Plane::XY, 1e-8));
+    /// ```
     #[inline]
     #[must_use]
     fn is_incident_within(self, other: Self::Dual, tol: f64) -> bool {
@@ -87,6 +129,12 @@ pub trait Element: Copy + Debug + PartialEq + sealed::Sealed + 'static {
     /// Whether two elements are the same projective element within the
     /// default scale-free [`INCIDENCE_TOLERANCE`](crate::INCIDENCE_TOLERANCE)
     /// (see [`projective_distance`]).
+    ///
+    /// ```
+    /// use developable::{Element, Plane};
+    /// let h = Plane::from_equation(0.0, 0.0, -3.0, 0.0).unwrap();
+    /// assert!(h.coincides(Plane::XY) && !h.coincides(Plane::YZ));
+    /// ```
     #[inline]
     #[must_use]
     fn coincides(self, other: Self) -> bool {
@@ -95,6 +143,14 @@ pub trait Element: Copy + Debug + PartialEq + sealed::Sealed + 'static {
 
     /// Whether two elements are the same projective element, up to a
     /// scale-free tolerance ([`projective_distance`] ≤ `tol`).
+    ///
+    /// ```
+    /// use developable::{Element, Point};
+    /// use glam::DVec3;
+    /// let p = Point::from_cartesian(DVec3::new(1.0, 0.0, 0.0)).unwrap();
+    /// let q = Point::from_cartesian(DVec3::new(1.0, 1e-6, 0.0)).unwrap();
+    /// assert!(p.coincides_within(q, 1e-5) && !p.coincides_within(q, 1e-8));
+    /// ```
     #[inline]
     #[must_use]
     fn coincides_within(self, other: Self, tol: f64) -> bool {

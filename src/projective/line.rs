@@ -156,6 +156,13 @@ impl Line {
     }
 
     /// The direction d (zero for a line at infinity).
+    ///
+    /// ```
+    /// use developable::{Line, Point};
+    /// use glam::DVec3;
+    /// let l = Line::from_points(Point::ORIGIN, Point::from_cartesian(DVec3::new(0.0, 2.0, 0.0)).unwrap()).unwrap();
+    /// assert_eq!(l.direction().normalize(), DVec3::Y);
+    /// ```
     #[inline]
     #[must_use]
     pub fn direction(self) -> DVec3 {
@@ -164,6 +171,15 @@ impl Line {
 
     /// The moment m (p × d for any finite point p of the line, up to the
     /// common factor of (d, m)).
+    ///
+    /// ```
+    /// use developable::{Line, Point};
+    /// use glam::DVec3;
+    /// let p = |x, y, z| Point::from_cartesian(DVec3::new(x, y, z)).unwrap();
+    /// let l = Line::from_points(p(1.0, 0.0, 0.0), p(1.0, 0.0, 1.0)).unwrap();
+    /// // m = p × d for a point p of the line: (1, 0, 0) × d ∥ −y.
+    /// assert!(l.moment().normalize().abs_diff_eq(DVec3::NEG_Y, 1e-15));
+    /// ```
     #[inline]
     #[must_use]
     pub fn moment(self) -> DVec3 {
@@ -171,6 +187,14 @@ impl Line {
     }
 
     /// The six point (Plücker) coordinates (d, m).
+    ///
+    /// ```
+    /// use developable::{Line, Plane};
+    /// let l = Line::from_planes(Plane::YZ, Plane::ZX).unwrap(); // the z-axis
+    /// let [dx, dy, dz, mx, my, mz] = l.plucker();
+    /// assert_eq!((dx, dy, mx, my, mz), (0.0, 0.0, 0.0, 0.0, 0.0));
+    /// assert!(dz != 0.0);
+    /// ```
     #[must_use]
     pub fn plucker(self) -> [f64; 6] {
         let (d, m) = (self.direction, self.moment);
@@ -214,6 +238,13 @@ impl Line {
 
     /// Whether the line lies in the plane at infinity (d = 0 within the
     /// scale-free [`DEPENDENCE_TOLERANCE`]).
+    ///
+    /// ```
+    /// use developable::{Line, Plane};
+    /// let far = Line::from_planes(Plane::XY, Plane::from_equation(0.0, 0.0, 1.0, -1.0).unwrap()).unwrap();
+    /// assert!(far.is_at_infinity()); // two parallel planes
+    /// assert!(!Line::from_planes(Plane::XY, Plane::YZ).unwrap().is_at_infinity());
+    /// ```
     #[must_use]
     pub fn is_at_infinity(self) -> bool {
         self.direction.length() <= DEPENDENCE_TOLERANCE * self.moment.length()
@@ -311,6 +342,14 @@ impl Line {
 
     /// Whether two lines coincide: their Plücker 6-vectors are proportional
     /// within the scale-free [`INCIDENCE_TOLERANCE`].
+    ///
+    /// ```
+    /// use developable::{Line, Plane, Point};
+    /// use glam::DVec3;
+    /// let a = Line::from_planes(Plane::XY, Plane::YZ).unwrap(); // the y-axis
+    /// let b = Line::from_points(Point::ORIGIN, Point::from_cartesian(DVec3::new(0.0, -5.0, 0.0)).unwrap()).unwrap();
+    /// assert!(a.coincides(b));
+    /// ```
     #[must_use]
     pub fn coincides(self, other: Line) -> bool {
         self.coincides_within(other, INCIDENCE_TOLERANCE)

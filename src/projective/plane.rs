@@ -113,6 +113,11 @@ impl Plane {
     }
 
     /// The homogeneous vector (a, b, c, d).
+    ///
+    /// ```
+    /// use developable::Plane;
+    /// assert_eq!(Plane::from_equation(1.0, 2.0, 3.0, 4.0).unwrap().homogeneous(), glam::DVec4::new(1.0, 2.0, 3.0, 4.0));
+    /// ```
     #[inline]
     #[must_use]
     pub fn homogeneous(self) -> DVec4 {
@@ -120,6 +125,11 @@ impl Plane {
     }
 
     /// The Euclidean normal (a, b, c), not normalized.
+    ///
+    /// ```
+    /// use developable::Plane;
+    /// assert_eq!(Plane::from_equation(0.0, 2.0, 0.0, -1.0).unwrap().normal(), glam::DVec3::new(0.0, 2.0, 0.0));
+    /// ```
     #[inline]
     #[must_use]
     pub fn normal(self) -> DVec3 {

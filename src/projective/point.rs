@@ -106,6 +106,12 @@ impl Point {
     }
 
     /// The homogeneous vector.
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::{DVec3, DVec4};
+    /// assert_eq!(Point::from_cartesian(DVec3::ONE).unwrap().homogeneous(), DVec4::ONE);
+    /// ```
     #[inline]
     #[must_use]
     pub fn homogeneous(self) -> DVec4 {
@@ -113,6 +119,13 @@ impl Point {
     }
 
     /// The weight w (last coordinate).
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::DVec3;
+    /// assert_eq!(Point::from_weighted(DVec3::ONE, 0.5).unwrap().weight(), 0.5);
+    /// assert_eq!(Point::at_infinity(DVec3::X).unwrap().weight(), 0.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn weight(self) -> f64 {
@@ -136,6 +149,14 @@ impl Point {
 
     /// The Cartesian point (x/w, y/w, z/w), or `None` at infinity
     /// (see [`Point::is_at_infinity`]).
+    ///
+    /// ```
+    /// use developable::Point;
+    /// use glam::{DVec3, DVec4};
+    /// let p = Point::try_from_homogeneous(DVec4::new(2.0, 4.0, 6.0, 2.0)).unwrap();
+    /// assert_eq!(p.to_cartesian(), Some(DVec3::new(1.0, 2.0, 3.0)));
+    /// assert_eq!(Point::at_infinity(DVec3::X).unwrap().to_cartesian(), None);
+    /// ```
     #[must_use]
     pub fn to_cartesian(self) -> Option<DVec3> {
         if self.is_at_infinity() {

@@ -179,6 +179,13 @@ impl Projectivity {
     }
 
     /// The matrix M.
+    ///
+    /// ```
+    /// use developable::Projectivity;
+    /// use glam::{DMat4, DVec3};
+    /// let t = Projectivity::translation(DVec3::X).unwrap();
+    /// assert_eq!(t.matrix(), DMat4::from_translation(DVec3::X));
+    /// ```
     #[inline]
     #[must_use]
     pub fn matrix(&self) -> DMat4 {
@@ -186,6 +193,13 @@ impl Projectivity {
     }
 
     /// The matrix M⁻ᵀ that acts on planes.
+    ///
+    /// ```
+    /// use developable::Projectivity;
+    /// use glam::{DMat4, DVec3};
+    /// let s = Projectivity::scale(DVec3::splat(2.0)).unwrap();
+    /// assert!(s.inverse_transpose().abs_diff_eq(DMat4::from_scale(DVec3::splat(0.5)), 1e-15));
+    /// ```
     #[inline]
     #[must_use]
     pub fn inverse_transpose(&self) -> DMat4 {
@@ -239,12 +253,28 @@ impl Projectivity {
     }
 
     /// The image `M·X` of a point.
+    ///
+    /// ```
+    /// use developable::{Point, Projectivity};
+    /// use glam::DVec3;
+    /// let r = Projectivity::rotation(DVec3::Z, std::f64::consts::PI).unwrap();
+    /// let p = r.apply_point(Point::from_cartesian(DVec3::X).unwrap()).to_cartesian().unwrap();
+    /// assert!((p - DVec3::NEG_X).length() < 1e-15);
+    /// ```
     #[must_use]
     pub fn apply_point(&self, point: Point) -> Point {
         self.apply(point)
     }
 
     /// The image `M⁻ᵀ·V` of a plane.
+    ///
+    /// ```
+    /// use developable::{Element, Plane, Projectivity};
+    /// use glam::DVec3;
+    /// // A rotation about z keeps the plane z = 0.
+    /// let r = Projectivity::rotation(DVec3::Z, 0.3).unwrap();
+    /// assert!(r.apply_plane(Plane::XY).coincides(Plane::XY));
+    /// ```
     #[must_use]
     pub fn apply_plane(&self, plane: Plane) -> Plane {
         self.apply(plane)
