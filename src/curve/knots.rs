@@ -394,6 +394,103 @@ impl KnotVector {
         Ok(k)
     }
 
+    /// The non-zero basis functions of span k and their derivatives up to
+    /// `order` at t (Piegl & Tiller, A2.3), written row by row into `out`:
+    /// `out[d·(m+1) + j]` = N⁽ᵈ⁾_{k−m+j,m}(t) for d = 0 … order (orders
+    /// above m are zero); returns k. Derivatives follow from
+    ///
+    /// ```text
+    /// N′_{i,p} = p/(u_{i+p} − u_i)·N_{i,p−1} − p/(u_{i+p+1} − u_{i+1})·N_{i+1,p−1}
+    /// ```
+    ///
+    /// applied repeatedly on the triangular table of the recursion. Errors
+    /// for t outside the domain or a buffer shorter than (order + 1)(m + 1).
+    ///
+    /// ```
+    /// use developable::KnotVector;
+    /// // The NURBS Book, Ex. 2.4: at u = 5/2, N′₂,₂ = −½, N′₃,₂ = 0, N′₄,₂ = ½.
+    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// let mut d = [0.0; 9];
+    /// assert_eq!(u.basis_derivatives(2.5, 2, &mut d).unwrap(), 4);
+    /// assert_eq!(&d[..3], &[0.125, 0.75, 0.125]);
+    /// assert_eq!(&d[3..6], &[-0.5, 0.0, 0.5]);
+    /// assert_eq!(&d[6..], &[1.0, -2.0, 1.0]);
+    /// ```
+    pub fn basis_derivatives(&self, t: f64, order: usize, out: &mut [f64]) -> Result<usize, Error> {
+        let m = self.degree;
+        let needed = order.saturating_add(1).saturating_mul(m + 1);
+        if out.len() < needed {
+            return Err(Error::BufferLength {
+                expected: needed,
+                found: out.len(),
+            });
+        }
+        let k = self.span(t)?;
+        let u = &self.knots;
+        const N: usize = MAX_DEGREE + 1;
+        // ndu[j][r]: basis functions (upper triangle incl. diagonal) and
+        // knot differences (lower triangle), as in A2.3.
+        let mut ndu = [[0.0; N]; N];
+        let mut left = [0.0; N];
+        let mut right = [0.0; N];
+        ndu[0][0] = 1.0;
+        for j in 1..=m {
+            left[j] = t - u[k + 1 - j];
+            right[j] = u[k + j] - t;
+            let mut saved = 0.0;
+            for r in 0..j {
+                ndu[j][r] = right[r + 1] + left[j - r];
+                let temp = ndu[r][j - 1] / ndu[j][r];
+                ndu[r][j] = saved + right[r + 1] * temp;
+                saved = left[j - r] * temp;
+            }
+            ndu[j][j] = saved;
+        }
+        for v in out[..needed].iter_mut() {
+            *v = 0.0;
+        }
+        for j in 0..=m {
+            out[j] = ndu[j][m];
+        }
+        let top = order.min(m);
+        let mut a = [[0.0; N]; 2];
+        for r in 0..=m {
+            let (mut s1, mut s2) = (0, 1);
+            a[0][0] = 1.0;
+            for kk in 1..=top {
+                let mut d = 0.0;
+                let rk = r as isize - kk as isize;
+                let pk = m - kk;
+                if r >= kk {
+                    a[s2][0] = a[s1][0] / ndu[pk + 1][rk as usize];
+                    d = a[s2][0] * ndu[rk as usize][pk];
+                }
+                let j1 = if rk >= -1 { 1 } else { (-rk) as usize };
+                let j2 = if r <= pk + 1 { kk - 1 } else { m - r };
+                for j in j1..=j2 {
+                    let idx = (rk + j as isize) as usize;
+                    a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][idx];
+                    d += a[s2][j] * ndu[idx][pk];
+                }
+                if r <= pk {
+                    a[s2][kk] = -a[s1][kk - 1] / ndu[pk + 1][r];
+                    d += a[s2][kk] * ndu[r][pk];
+                }
+                out[kk * (m + 1) + r] = d;
+                std::mem::swap(&mut s1, &mut s2);
+            }
+        }
+        // Multiply by m!/(m − kk)!.
+        let mut factor = m as f64;
+        for kk in 1..=top {
+            for j in 0..=m {
+                out[kk * (m + 1) + j] *= factor;
+            }
+            factor *= (m - kk) as f64;
+        }
+        Ok(k)
+    }
+
     /// A single basis function `N_{i,m}`(t) by the Cox–de Boor recursion
     /// (0/0 := 0), independent of [`KnotVector::basis`] (for checks).
     /// At the right end of the domain the half-open convention is closed so
@@ -529,6 +626,42 @@ mod tests {
             KnotVector::try_new(vec![0., 1., 2., 2., 3., 4., 5.], 2),
             Err(Error::EmptyEndSpan { index: 2, .. })
         ));
+    }
+
+    #[test]
+    fn basis_derivatives_match_curve_derivatives() {
+        use crate::{Point, RationalBSpline, RationalCurve};
+        use glam::DVec4;
+        let u =
+            KnotVector::try_new(vec![0., 0.5, 1., 1., 2., 3., 4.5, 5., 6., 6.5, 7.], 4).unwrap();
+        let (a, b) = u.domain();
+        let n = u.control_count();
+        for s in 0..=12 {
+            let t = a + (b - a) * s as f64 / 12.0;
+            let mut d = [0.0; 6 * 5];
+            let k = u.basis_derivatives(t, 5, &mut d).unwrap();
+            for j in 0..=4 {
+                // The curve with control vectors δᵢⱼ·(1, 0, 0, 0) + (0, 0, 0, 1)
+                // has x-coordinate N_{i,4}(t) in homogeneous form.
+                let i = k - 4 + j;
+                let control = (0..n)
+                    .map(|l| DVec4::new(if l == i { 1.0 } else { 0.0 }, 0.0, 0.0, 1.0))
+                    .collect();
+                let c = RationalBSpline::<Point>::try_new(u.clone(), control).unwrap();
+                let mut h = [DVec4::ZERO; 6];
+                c.derivatives_into(t, &mut h).unwrap();
+                for (order, hv) in h.iter().enumerate() {
+                    let got = d[order * 5 + j];
+                    assert!(
+                        (got - hv.x).abs() <= 1e-12 * (1.0 + hv.x.abs()),
+                        "t = {t}, N^({order})_{i} = {got} vs {}",
+                        hv.x
+                    );
+                }
+            }
+        }
+        assert!(u.basis_derivatives(0.5, 2, &mut [0.0; 14]).is_err());
+        assert!(u.basis_derivatives(100.0, 2, &mut [0.0; 15]).is_err());
     }
 
     #[test]
