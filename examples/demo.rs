@@ -186,7 +186,7 @@ fn main() -> Result<(), Error> {
     let roots = curve.roots(h).unwrap_or_default();
     let bound = curve.sign_changes(h);
     println!(
-        "  a point curve meets z = 0 {} times, its control polygon {} times",
+        "  a point curve meets z = 0 at {} parameter(s), its control polygon {} time(s)",
         roots.len(),
         bound
     );
@@ -198,7 +198,7 @@ fn main() -> Result<(), Error> {
     let x = Point::from_cartesian(DVec3::new(1.5, 1.5, 0.0))?;
     let through = u.roots(x).unwrap_or_default();
     println!(
-        "  {} tangent planes of the developable pass through (1.5, 1.5, 0); bound {}",
+        "  {} tangent plane(s) of the developable pass through (1.5, 1.5, 0); bound {}",
         through.len(),
         u.sign_changes(x)
     );

@@ -34,7 +34,7 @@ use proptest::test_runner::TestCaseError;
 
 /// Cases per property: the suite must stay well under two minutes on two
 /// cores.
-const CASES: u32 = 64;
+const CASES: u32 = 256;
 
 /// Scale-free incidence tolerance of a surface point and a plane. The
 /// values are computed from wedges of control planes with ≲ 20 rounding
@@ -716,7 +716,7 @@ fn check_variation_diminishing<C: PlaneCurve>(c: &C, p: DVec4) -> Result<(), Tes
 }
 
 proptest! {
-    #![proptest_config(config(64))]
+    #![proptest_config(config(CASES))]
 
     #[test]
     fn bezier_tangent_planes_through_a_point(c in dual_bezier(2..=5, true), p in point_vector()) {

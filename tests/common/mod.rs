@@ -21,15 +21,20 @@ use proptest::test_runner::TestCaseError;
 pub const MAX_TEST_DEGREE: usize = 5;
 
 /// Cases per property: modest, so that the whole suite stays fast on two cores.
-pub const CASES: u32 = 64;
+pub const CASES: u32 = 256;
 
 /// The proptest configuration of every property in the suite.
 /// Failures are not persisted to regression files: the suite runs from
 /// several checkouts, and a failing case is printed in full anyway.
+/// `DEV_CASES=n` in the environment overrides the count (for a long run).
 pub fn config() -> ProptestConfig {
+    let cases = std::env::var("DEV_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(CASES);
     ProptestConfig {
         failure_persistence: None,
-        ..ProptestConfig::with_cases(CASES)
+        ..ProptestConfig::with_cases(cases)
     }
 }
 
