@@ -98,11 +98,7 @@ fn map_control<E: crate::Element>(
 ) -> Vec<DVec4> {
     // Exactly M·Dᵢ while the vectors are of moderate size; one common
     // factor otherwise, so that the images cannot overflow.
-    let s = if (1e-100..=1e100).contains(&scale) || !(scale > 0.0 && scale.is_finite()) {
-        1.0
-    } else {
-        scale
-    };
+    let s = crate::projective::taming_factor(scale);
     control.iter().map(|v| E::map_vector(map, *v / s)).collect()
 }
 

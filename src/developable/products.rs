@@ -87,11 +87,7 @@ pub(crate) fn common_factor(control: &[DVec4]) -> f64 {
         .iter()
         .map(|v| v.abs().max_element())
         .fold(0.0_f64, f64::max);
-    if (1e-100..=1e100).contains(&s) || !(s > 0.0 && s.is_finite()) {
-        1.0
-    } else {
-        s
-    }
+    crate::projective::taming_factor(s)
 }
 
 /// The control vectors divided by [`common_factor`] (one factor for all,

@@ -19,7 +19,7 @@ pub use projectivity::Projectivity;
 pub use tolerance::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE, projective_distance};
 pub use wedge::wedge;
 
-pub(crate) use tolerance::{is_negligible, rescaled};
+pub(crate) use tolerance::{is_negligible, rescaled, taming_factor};
 pub(crate) use wedge::wedge_vectors;
 
 /// Wraps a vector known to be finite and non-zero (a curve's control vector).

@@ -240,7 +240,7 @@ impl Projectivity {
         // map is defined up to a factor), so long chains neither over- nor
         // underflow.
         let tame = |m: DMat4| {
-            if (1e-100..=1e100).contains(&largest_entry(m)) {
+            if super::taming_factor(largest_entry(m)) == 1.0 {
                 m
             } else {
                 normalized(m)

@@ -98,6 +98,20 @@ pub(crate) fn rescaled(v: DVec4) -> DVec4 {
     if m > 0.0 && m.is_finite() { v / m } else { v }
 }
 
+/// The factor to divide by so that values of size `s` (the largest modulus
+/// of a set of vectors that must keep their ratios, e.g. a curve's control
+/// vectors) stay moderate: 1 for s in [1e-100, 1e100] — then products of a
+/// few of them stay within 1e±300 and the values are used exactly as given —
+/// and s itself outside that range (or 1 for 0 and non-finite s).
+#[inline]
+pub(crate) fn taming_factor(s: f64) -> f64 {
+    if (1e-100..=1e100).contains(&s) || !(s > 0.0 && s.is_finite()) {
+        1.0
+    } else {
+        s
+    }
+}
+
 /// `|value| ≤ tol · scale`, robust to NaN (NaN is never negligible).
 #[inline]
 pub(crate) fn is_negligible(value: f64, scale: f64, tol: f64) -> bool {
