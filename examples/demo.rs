@@ -395,7 +395,7 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     for i in 0..=20 {
         let t = i as f64 / 20.0;
         let [c, d, _, _] = cubic.cartesian_derivatives(t)?;
-        let g = dual_generator_line(&tangent, t)?;
+        let g = tangent.generator(t)?;
         for j in 0..=4 {
             let x = surface.point(t, j as f64 / 4.0)?;
             let p = Point::from_cartesian(x)?;
@@ -432,11 +432,8 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     Ok(())
 }
 
-fn dual_generator_line(u: &DualBezier, t: f64) -> Result<developable::Line, Error> {
-    u.generator(t)
-}
-
-/// What the table needs of a dual Bézier or B-spline developable.
+/// What the table needs of a dual Bézier or B-spline developable: the
+/// conversion differs by type, the rest comes from [`PlaneCurve`].
 trait PlaneCurveView {
     fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error>;
     fn plane(&self, t: f64) -> Result<Plane, Error>;
@@ -444,24 +441,26 @@ trait PlaneCurveView {
     fn kind(&self) -> DevelopableKind;
 }
 
-impl PlaneCurveView for DualBezier {
+/// The one method that is not shared through a trait of the crate.
+trait Convert {
+    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error>;
+}
+
+impl Convert for DualBezier {
     fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
         self.to_tensor_product(alpha, beta)
-    }
-    fn plane(&self, t: f64) -> Result<Plane, Error> {
-        self.tangent_plane(t)
-    }
-    fn regression(&self, t: f64) -> Option<Point> {
-        self.regression_point(t).ok()
-    }
-    fn kind(&self) -> DevelopableKind {
-        self.classify().kind
     }
 }
 
-impl PlaneCurveView for DualBSpline {
+impl Convert for DualBSpline {
     fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
         self.to_tensor_product(alpha, beta)
+    }
+}
+
+impl<C: PlaneCurve + Convert> PlaneCurveView for C {
+    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
+        Convert::convert(self, alpha, beta)
     }
     fn plane(&self, t: f64) -> Result<Plane, Error> {
         self.tangent_plane(t)
