@@ -1,6 +1,12 @@
 //! Converts a dual Bézier or B-spline developable, read as JSON on standard
 //! input, into its rational tensor-product form of degree (2m − 2, 1),
-//! written as JSON on standard output (schema in the README).
+//! written as JSON on standard output (schema in `examples/README.md`).
+//!
+//! The `developable` field is the library's own serialized form of a dual
+//! curve, `{"degree", "knots" (absent for Bézier), "control"}` — a
+//! serialized `DualBSpline` or `DualBezier` is valid input — plus an
+//! optional `"frames"` (frame planes, one per leg). The names of the first
+//! schema (`control_planes`, `frame_planes`) are still read.
 //!
 //! ```text
 //! cargo run --release --features serde --example convert < in.json > out.json
@@ -11,10 +17,7 @@
 
 use std::io::{Read, Write};
 
-use developable::{
-    DevelopableKind, DualBSpline, DualBezier, Error, KnotVector, Line, Plane, PlaneCurve, Point,
-    RationalCurve, RationalSurface,
-};
+use developable::prelude::*;
 use glam::DVec4;
 use serde::{Deserialize, Serialize};
 
@@ -33,9 +36,10 @@ struct DevelopableInput {
     degree: usize,
     #[serde(default)]
     knots: Option<Vec<f64>>,
-    control_planes: Vec<[f64; 4]>,
-    #[serde(default)]
-    frame_planes: Option<Vec<[f64; 4]>>,
+    #[serde(alias = "control_planes")]
+    control: Vec<[f64; 4]>,
+    #[serde(default, alias = "frame_planes")]
+    frames: Option<Vec<[f64; 4]>>,
 }
 
 #[derive(Serialize)]
@@ -46,6 +50,7 @@ struct Output {
     vertex: Option<[f64; 4]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     regression: Option<CurveOutput>,
+    cuspidal_edge: Vec<[f64; 2]>,
     samples: Vec<SampleOutput>,
 }
 
@@ -74,12 +79,6 @@ struct SampleOutput {
     regression_point: Option<[f64; 4]>,
 }
 
-/// Either kind of dual curve, so that the rest of the program is written once.
-enum Dual {
-    Bezier(DualBezier),
-    BSpline(DualBSpline),
-}
-
 fn planes(v: &[[f64; 4]], what: &str) -> Result<Vec<Plane>, String> {
     v.iter()
         .enumerate()
@@ -90,15 +89,18 @@ fn planes(v: &[[f64; 4]], what: &str) -> Result<Vec<Plane>, String> {
         .collect()
 }
 
-fn build(d: &DevelopableInput) -> Result<Dual, String> {
-    let control = planes(&d.control_planes, "control plane")?;
+/// The developable as one dual B-spline: a Bézier developable is the
+/// one-span B-spline over the knots [0^{m+1}, 1^{m+1}], and converts to
+/// the same Bézier patch.
+fn build(d: &DevelopableInput) -> Result<DualBSpline, String> {
+    let control = planes(&d.control, "control plane")?;
     let frames = d
-        .frame_planes
+        .frames
         .as_ref()
         .map(|f| planes(f, "frame plane"))
         .transpose()?;
     let e = |e: Error| e.to_string();
-    match &d.knots {
+    let knots = match &d.knots {
         None => {
             if control.len().checked_sub(1) != Some(d.degree) {
                 return Err(format!(
@@ -107,21 +109,15 @@ fn build(d: &DevelopableInput) -> Result<Dual, String> {
                     control.len()
                 ));
             }
-            let curve = match frames {
-                Some(f) => DualBezier::from_frames(&control, &f),
-                None => DualBezier::from_elements(&control),
-            };
-            curve.map(Dual::Bezier).map_err(e)
+            KnotVector::bezier(d.degree).map_err(e)?
         }
-        Some(knots) => {
-            let knots = KnotVector::try_new(knots.clone(), d.degree).map_err(e)?;
-            let curve = match frames {
-                Some(f) => DualBSpline::from_frames(knots, &control, &f),
-                None => DualBSpline::from_elements(knots, &control),
-            };
-            curve.map(Dual::BSpline).map_err(e)
-        }
+        Some(knots) => KnotVector::try_new(knots.clone(), d.degree).map_err(e)?,
+    };
+    match frames {
+        Some(f) => DualBSpline::from_frames(knots, &control, &f),
+        None => DualBSpline::from_elements(knots, &control),
     }
+    .map_err(e)
 }
 
 /// The coordinates of a control vector, as they are: flipping the sign of
@@ -149,19 +145,14 @@ fn curve_output(degree: usize, knots: &[f64], control: &[DVec4]) -> CurveOutput 
     }
 }
 
-fn sample(
-    u: &dyn PlaneCurveDyn,
-    t: f64,
-    alpha: Plane,
-    beta: Plane,
-) -> Result<SampleOutput, String> {
+fn sample(u: &DualBSpline, t: f64, alpha: Plane, beta: Plane) -> Result<SampleOutput, String> {
     let e = |e: Error| format!("sample t = {t}: {e}");
-    let tangent = u.tangent_plane_at(t).map_err(e)?;
-    let generator: Line = u.generator_at(t).map_err(e)?;
+    let tangent = u.tangent_plane(t).map_err(e)?;
+    let generator = u.generator(t).map_err(e)?;
     // Two points of the generator: where it meets α and β when it does.
     let (p, q) = generator
         .meet_two(alpha, beta)
-        .filter(|(p, q)| !developable::Element::coincides(*p, *q))
+        .filter(|(p, q)| !p.coincides(*q))
         .unwrap_or_else(|| generator.points());
     Ok(SampleOutput {
         t,
@@ -171,64 +162,35 @@ fn sample(
             element_array(q.homogeneous()),
         ],
         regression_point: u
-            .regression_at(t)
+            .regression_point(t)
             .ok()
-            .map(|x: Point| element_array(x.homogeneous())),
+            .map(|x| element_array(x.homogeneous())),
     })
-}
-
-/// The few plane-curve queries the samples need, for both curve types.
-trait PlaneCurveDyn {
-    fn tangent_plane_at(&self, t: f64) -> Result<Plane, Error>;
-    fn generator_at(&self, t: f64) -> Result<Line, Error>;
-    fn regression_at(&self, t: f64) -> Result<Point, Error>;
-}
-
-impl<C: PlaneCurve> PlaneCurveDyn for C {
-    fn tangent_plane_at(&self, t: f64) -> Result<Plane, Error> {
-        self.tangent_plane(t)
-    }
-    fn generator_at(&self, t: f64) -> Result<Line, Error> {
-        self.generator(t)
-    }
-    fn regression_at(&self, t: f64) -> Result<Point, Error> {
-        self.regression_point(t)
-    }
 }
 
 fn run(text: &str) -> Result<String, String> {
     let input: Input = serde_json::from_str(text).map_err(|e| format!("bad JSON: {e}"))?;
     let refs = planes(&input.reference_planes, "reference plane")?;
     let (alpha, beta) = (refs[0], refs[1]);
-    let dual = build(&input.developable)?;
+    let u = build(&input.developable)?;
     let e = |e: Error| e.to_string();
-    let (surface, classification, regression, curve): (
-        RationalSurface,
-        _,
-        Option<CurveOutput>,
-        &dyn PlaneCurveDyn,
-    ) = match &dual {
-        Dual::Bezier(u) => (
-            u.to_tensor_product(alpha, beta).map_err(e)?,
-            u.classify(),
-            u.line_of_regression().ok().map(|r| {
-                let m = r.degree();
-                let knots: Vec<f64> = std::iter::repeat_n(0.0, m + 1)
-                    .chain(std::iter::repeat_n(1.0, m + 1))
-                    .collect();
-                curve_output(m, &knots, r.control_vectors())
-            }),
-            u,
-        ),
-        Dual::BSpline(u) => (
-            u.to_tensor_product(alpha, beta).map_err(e)?,
-            u.classify(),
-            u.line_of_regression()
-                .ok()
-                .map(|r| curve_output(r.degree(), r.knots().knots(), r.control_vectors())),
-            u,
-        ),
+    // Convert a patch with a cuspidal edge too, and report where it is.
+    let options = Conversion {
+        allow_cuspidal_edge: true,
+        ..Conversion::default()
     };
+    let surface = u.to_tensor_product_with(alpha, beta, &options).map_err(e)?;
+    let cuspidal_edge = u
+        .cuspidal_intervals(alpha, beta)
+        .map_err(e)?
+        .into_iter()
+        .map(|(a, b)| [a, b])
+        .collect();
+    let classification = u.classify();
+    let regression = u
+        .line_of_regression()
+        .ok()
+        .map(|r| curve_output(r.degree(), r.knots().knots(), r.control_vectors()));
     let (kind, vertex) = match classification.kind {
         DevelopableKind::Tangent => ("tangent", None),
         DevelopableKind::Cone(x) => ("cone", Some(element_array(x.homogeneous()))),
@@ -236,10 +198,7 @@ fn run(text: &str) -> Result<String, String> {
         // A single plane is the extreme case of a pencil: no surface.
         DevelopableKind::Pencil(_) | DevelopableKind::Plane(_) => ("pencil", None),
     };
-    let (start, end) = match &dual {
-        Dual::Bezier(u) => u.domain(),
-        Dual::BSpline(u) => u.domain(),
-    };
+    let (start, end) = u.domain();
     let samples = input
         .samples
         .iter()
@@ -249,7 +208,7 @@ fn run(text: &str) -> Result<String, String> {
                     "sample t = {t} outside the domain [{start}, {end}]"
                 ));
             }
-            sample(curve, t, alpha, beta)
+            sample(&u, t, alpha, beta)
         })
         .collect::<Result<Vec<_>, _>>()?;
     let rows = (0..surface.control_counts().0)
@@ -271,6 +230,7 @@ fn run(text: &str) -> Result<String, String> {
         kind,
         vertex,
         regression: if kind == "tangent" { regression } else { None },
+        cuspidal_edge,
         samples,
     };
     serde_json::to_string(&output).map_err(|e| format!("cannot write JSON: {e}"))

@@ -14,17 +14,16 @@
 //!    projective map leave the family of tangent planes unchanged.
 //! 5. The projective variation-diminishing property on both kinds.
 //! 6. Developables converted to rational (2m − 2, 1) tensor-product patches:
-//!    the tangent surface of the twisted cubic, a right circular cone, a
-//!    cylinder, the cylinder perturbed by 1e-9 and a dual B-spline; a table
+//!    the tangent surface of the twisted cubic (the patch across its
+//!    cuspidal edge is refused by default; one sheet of it converts), a
+//!    right circular cone, a cylinder, the cylinder perturbed by 1e-9 and a
+//!    dual B-spline, all through one generic function; a table
 //!    of kind, degrees, the largest scale-free |K| and the largest distance
 //!    of sampled points from their tangent planes, and OBJ meshes written to
 //!    the folder given as the first argument (default `out/meshes`).
 
-use developable::{
-    BSplineCurve, BezierCurve, DevelopableKind, DualBSpline, DualBezier, Element, Error,
-    KnotVector, Plane, PlaneCurve, Point, PointCurve, Projectivity, RationalCurve, RationalSurface,
-    projective_distance,
-};
+use developable::prelude::*;
+use developable::projective_distance;
 use glam::{DMat4, DVec3, DVec4};
 
 struct Report {
@@ -239,11 +238,7 @@ struct Row {
 /// (away from the line of regression, where K is undefined) and the largest
 /// Euclidean distance of a surface point from its tangent plane U(t),
 /// divided by L (L: diagonal of the sampled points' bounding box).
-fn measure(
-    surface: &RationalSurface,
-    tangent_plane: &dyn Fn(f64) -> Result<Plane, Error>,
-    regression: &dyn Fn(f64) -> Option<glam::DVec3>,
-) -> Result<(f64, f64), Error> {
+fn measure<C: PlaneCurve>(surface: &RationalSurface, dual: &C) -> Result<(f64, f64), Error> {
     let (t0, t1) = surface.domain_t();
     let n = 40;
     let mut pts = Vec::new();
@@ -261,10 +256,11 @@ fn measure(
     let size = (hi - lo).length();
     let (mut max_k, mut max_dist) = (0.0_f64, 0.0_f64);
     for &(t, u, p) in &pts {
-        let plane = tangent_plane(t)?;
+        let plane = dual.tangent_plane(t)?;
         let x = Point::from_cartesian(p)?;
         max_dist = max_dist.max(plane.signed_distance(x).map_or(f64::INFINITY, f64::abs) / size);
-        let near_edge = regression(t).is_some_and(|r| (r - p).length() < 0.05 * size);
+        let regression = dual.regression_point(t).ok().and_then(|r| r.to_cartesian());
+        let near_edge = regression.is_some_and(|r| (r - p).length() < 0.05 * size);
         if !near_edge && let Ok(k) = surface.gaussian_curvature(t, u) {
             max_k = max_k.max(k.abs() * size * size);
         }
@@ -319,54 +315,49 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     };
     let cylinder = DualBezier::try_new(cylinder_planes(0.0))?;
     let perturbed = DualBezier::try_new(cylinder_planes(1e-9))?;
-    let cases: Vec<(&'static str, &dyn PlaneCurveView, Plane, Plane)> = vec![
-        (
-            "twisted cubic",
-            &tangent,
-            pl(1.0, 0.0, 0.0, 1.0)?,
-            pl(1.0, 0.0, 0.0, -2.0)?,
-        ),
-        (
-            "cone",
-            &cone,
-            pl(0.0, 0.0, 1.0, -0.5)?,
-            pl(0.0, 0.0, 1.0, -2.0)?,
-        ),
-        ("cylinder", &cylinder, Plane::XY, pl(0.0, 0.0, 1.0, -1.0)?),
-        (
-            "cylinder + 1e-9",
-            &perturbed,
-            Plane::XY,
-            pl(0.0, 0.0, 1.0, -1.0)?,
-        ),
-        (
-            "dual B-spline",
-            bspline,
-            pl(0.0, 0.0, 1.0, 0.5)?,
-            pl(0.0, 0.0, 1.0, -0.5)?,
-        ),
+    // Between x = −1 and x = 2 every generator of the tangent surface
+    // passes its point of regression (x = t ∈ [0, 1]): the patch contains
+    // the cuspidal edge, where the surface folds. The conversion refuses it
+    // unless asked; the patch between x = 1.2 and x = 2 is one smooth sheet.
+    let (wide_a, wide_b) = (pl(1.0, 0.0, 0.0, 1.0)?, pl(1.0, 0.0, 0.0, -2.0)?);
+    let cusp = tangent.cuspidal_intervals(wide_a, wide_b)?;
+    let refused = matches!(
+        tangent.to_tensor_product(wide_a, wide_b),
+        Err(Error::CuspidalEdge { .. })
+    );
+    println!("  twisted cubic between x = −1 and x = 2: cuspidal edge for t in {cusp:?}");
+    r.check(
+        "the patch across the cuspidal edge is refused by default",
+        if refused && cusp == [(0.0, 1.0)] { 0.0 } else { 1.0 },
+        0.0,
+    );
+    let folded = Conversion {
+        allow_cuspidal_edge: true,
+        ..Conversion::default()
+    };
+    let both_sheets = tangent.to_tensor_product_with(wide_a, wide_b, &folded)?;
+    let (one_a, one_b) = (pl(1.0, 0.0, 0.0, -1.2)?, wide_b);
+    r.check(
+        "no cuspidal edge between x = 1.2 and x = 2",
+        tangent.cuspidal_intervals(one_a, one_b)?.len() as f64,
+        0.0,
+    );
+    let mut rows = vec![
+        row("twisted cubic", &tangent, one_a, one_b, &folder)?,
+        row("cone", &cone, pl(0.0, 0.0, 1.0, -0.5)?, pl(0.0, 0.0, 1.0, -2.0)?, &folder)?,
+        row("cylinder", &cylinder, Plane::XY, pl(0.0, 0.0, 1.0, -1.0)?, &folder)?,
+        row("cylinder + 1e-9", &perturbed, Plane::XY, pl(0.0, 0.0, 1.0, -1.0)?, &folder)?,
+        row("dual B-spline", bspline, pl(0.0, 0.0, 1.0, 0.5)?, pl(0.0, 0.0, 1.0, -0.5)?, &folder)?,
     ];
-    let mut rows = Vec::new();
-    for (name, dual, alpha, beta) in cases {
-        let surface = dual.convert(alpha, beta)?;
-        let (max_k, max_dist) = measure(&surface, &|t| dual.plane(t), &|t| {
-            dual.regression(t).and_then(|p| p.to_cartesian())
-        })?;
-        let mesh = surface.tessellate(60, 8)?;
-        let path = format!("{folder}/{}.obj", name.replace([' ', '+', '-'], "_"));
-        let written = std::fs::File::create(&path).and_then(|mut f| mesh.write_obj(&mut f));
-        if let Err(e) = written {
-            eprintln!("cannot write {path}: {e}");
-            std::process::exit(1);
-        }
-        rows.push(Row {
-            name,
-            kind: kind_name(dual.kind()),
-            degrees: surface.degrees(),
-            max_k,
-            max_dist,
-        });
-    }
+    let (max_k, max_dist) = measure(&both_sheets, &tangent)?;
+    write_mesh(&both_sheets, "twisted cubic, both sheets", &folder)?;
+    rows.push(Row {
+        name: "… both sheets",
+        kind: kind_name(tangent.classify().kind),
+        degrees: both_sheets.degrees(),
+        max_k,
+        max_dist,
+    });
     println!(
         "  {:<16} {:<40} {:>7} {:>14} {:>16}",
         "surface", "kind", "degree", "max |K|·L²", "max dist / L"
@@ -390,7 +381,7 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
         );
     }
     // The tangent surface contains the cubic's tangents c(t) + s·c′(t).
-    let surface = tangent.to_tensor_product(pl(1.0, 0.0, 0.0, 1.0)?, pl(1.0, 0.0, 0.0, -2.0)?)?;
+    let surface = both_sheets;
     let mut off = 0.0_f64;
     for i in 0..=20 {
         let t = i as f64 / 20.0;
@@ -432,43 +423,38 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     Ok(())
 }
 
-/// What the table needs of a dual Bézier or B-spline developable: the
-/// conversion differs by type, the rest comes from [`PlaneCurve`].
-trait PlaneCurveView {
-    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error>;
-    fn plane(&self, t: f64) -> Result<Plane, Error>;
-    fn regression(&self, t: f64) -> Option<Point>;
-    fn kind(&self) -> DevelopableKind;
+/// Converts one developable (Bézier or B-spline: the same generic code),
+/// measures it and writes its mesh.
+fn row<C: PlaneCurve>(
+    name: &'static str,
+    dual: &C,
+    alpha: Plane,
+    beta: Plane,
+    folder: &str,
+) -> Result<Row, Error> {
+    let surface = dual.to_tensor_product(alpha, beta)?;
+    let (max_k, max_dist) = measure(&surface, dual)?;
+    write_mesh(&surface, name, folder)?;
+    Ok(Row {
+        name,
+        kind: kind_name(dual.classify().kind),
+        degrees: surface.degrees(),
+        max_k,
+        max_dist,
+    })
 }
 
-/// The one method that is not shared through a trait of the crate.
-trait Convert {
-    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error>;
-}
-
-impl Convert for DualBezier {
-    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
-        self.to_tensor_product(alpha, beta)
+/// Writes a surface's mesh as `folder/name.obj` (exits on an I/O error).
+fn write_mesh(surface: &RationalSurface, name: &str, folder: &str) -> Result<(), Error> {
+    let mesh = surface.tessellate(60, 8)?;
+    let path = format!(
+        "{folder}/{}.obj",
+        name.replace([' ', '+', '-', ','], "_").replace("__", "_")
+    );
+    let written = std::fs::File::create(&path).and_then(|mut f| mesh.write_obj(&mut f));
+    if let Err(e) = written {
+        eprintln!("cannot write {path}: {e}");
+        std::process::exit(1);
     }
-}
-
-impl Convert for DualBSpline {
-    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
-        self.to_tensor_product(alpha, beta)
-    }
-}
-
-impl<C: PlaneCurve + Convert> PlaneCurveView for C {
-    fn convert(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
-        Convert::convert(self, alpha, beta)
-    }
-    fn plane(&self, t: f64) -> Result<Plane, Error> {
-        self.tangent_plane(t)
-    }
-    fn regression(&self, t: f64) -> Option<Point> {
-        self.regression_point(t).ok()
-    }
-    fn kind(&self) -> DevelopableKind {
-        self.classify().kind
-    }
+    Ok(())
 }

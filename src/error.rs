@@ -6,8 +6,10 @@ use std::fmt;
 ///
 /// Structural mistakes in the input (wrong counts, bad knots, non-finite
 /// coordinates) and degenerate geometry that makes a requested result
-/// undefined are both reported here; every variant carries the numbers that
-/// identify the problem.
+/// undefined are both reported here. Every variant carries the numbers that
+/// identify the problem, and every "what" is a small enum ([`Counted`],
+/// [`Undefined`], [`ElementDefect`], [`Argument`], …), so a caller matches
+/// on it instead of comparing strings. The `Display` text names the cause.
 ///
 /// ```
 /// use developable::{Error, KnotVector};
@@ -20,23 +22,41 @@ use std::fmt;
 pub enum Error {
     /// A coordinate is NaN or infinite.
     NonFinite {
-        /// Index of the offending element (0 for a single value).
-        index: usize,
+        /// Where: an element's index (0 for a single value) or a net's (i, j).
+        at: Index,
         /// The offending value.
         value: f64,
     },
     /// A homogeneous vector is zero (it represents no point or plane).
     ZeroVector {
-        /// Index of the offending element (0 for a single vector).
-        index: usize,
+        /// Where: an element's index (0 for a single vector) or a net's (i, j).
+        at: Index,
     },
-    /// A count does not match what the structure requires.
+    /// A count differs from the one the structure requires.
     Count {
-        /// What is counted ("control elements", "knots", "weights", ...).
-        what: &'static str,
+        /// What is counted.
+        what: Counted,
         /// The count the structure requires.
         expected: usize,
         /// The count that was given.
+        found: usize,
+    },
+    /// Fewer items than the structure needs.
+    TooFew {
+        /// What is counted.
+        what: Counted,
+        /// The smallest count allowed.
+        min: usize,
+        /// The count that was given.
+        found: usize,
+    },
+    /// More items than the crate accepts (a resource limit).
+    TooMany {
+        /// What is counted.
+        what: Counted,
+        /// The largest count allowed.
+        max: usize,
+        /// The count that was asked for.
         found: usize,
     },
     /// The degree is outside the supported range.
@@ -48,6 +68,22 @@ pub enum Error {
         /// The degree that was given.
         found: usize,
     },
+    /// A level r of the de Casteljau / de Boor pyramid above the degree.
+    LevelOutOfRange {
+        /// The level asked for.
+        level: usize,
+        /// The curve's degree (the highest level).
+        degree: usize,
+    },
+    /// An index (of a basis function, a leg, a control column) outside its range.
+    IndexOutOfRange {
+        /// What is indexed.
+        what: Counted,
+        /// The index given.
+        index: usize,
+        /// The number of valid indices.
+        count: usize,
+    },
     /// A knot is smaller than its predecessor.
     KnotsDecreasing {
         /// Index of the knot that decreases.
@@ -57,7 +93,7 @@ pub enum Error {
         /// The knot itself.
         value: f64,
     },
-    /// A knot value occurs more often than the degree allows.
+    /// A knot value occurs more often than the degree (or the operation) allows.
     KnotMultiplicity {
         /// The knot value.
         value: f64,
@@ -91,13 +127,15 @@ pub enum Error {
         /// End of the domain.
         end: f64,
     },
-    /// A parameter lies outside the curve's domain (or is NaN).
+    /// A parameter lies outside its domain (or is NaN).
     ParameterOutOfDomain {
-        /// The parameter.
-        t: f64,
-        /// Start of the domain.
+        /// Which parameter: t (curves, and the first of a surface) or u.
+        parameter: Parameter,
+        /// The parameter's value.
+        value: f64,
+        /// Start of that parameter's domain.
         start: f64,
-        /// End of the domain.
+        /// End of that parameter's domain.
         end: f64,
     },
     /// A frame element does not lie on the line spanned by its two control
@@ -132,32 +170,37 @@ pub enum Error {
         t: f64,
     },
     /// The geometry is degenerate at this parameter, so the requested
-    /// object is undefined (e.g. a tangent line where the derivative is
-    /// parallel to the point, a curvature at a point at infinity).
+    /// object is undefined (a tangent line where the derivative is parallel
+    /// to the point, a curvature at a point at infinity, a surface normal
+    /// where `S_t × S_u` vanishes).
     Degenerate {
         /// What could not be formed.
-        what: &'static str,
-        /// The parameter.
+        what: Undefined,
+        /// The (first) parameter.
         t: f64,
+        /// The second parameter, for surfaces.
+        u: Option<f64>,
     },
-    /// An element of the input is degenerate for this construction (a plane
-    /// at infinity has no bisector, a reference point lies on a control
-    /// plane, …).
+    /// An element of the input is degenerate for this construction.
     DegenerateElement {
         /// What is wrong with it.
-        what: &'static str,
+        what: ElementDefect,
         /// Index of the element.
         index: usize,
     },
+    /// The data of the two-view construction ([`two_view_traces`](crate::two_view_traces))
+    /// do not determine a tangent plane.
+    TwoView(TwoViewDefect),
     /// The two reference planes α and β of a conversion coincide.
     CoincidentReferencePlanes,
-    /// A reference plane contains the generator at t, so its row of the
-    /// tensor-product net has a base point (a zero vector) there.
+    /// A reference or section plane contains the generator at t, so its
+    /// row of the tensor-product net (its section curve) has a base point
+    /// (a zero vector) there.
     ReferenceContainsGenerator {
         /// The parameter of the generator.
         t: f64,
-        /// 0 for α (u = 0), 1 for β (u = 1).
-        plane: usize,
+        /// Which plane.
+        plane: ReferencePlane,
     },
     /// Both reference planes contain the generator at t (α ∩ β is a
     /// generator of the surface).
@@ -170,8 +213,19 @@ pub enum Error {
     PatchAtInfinity {
         /// The parameter where the row's weight vanishes.
         t: f64,
-        /// 0 for α (u = 0), 1 for β (u = 1).
-        plane: usize,
+        /// Which plane.
+        plane: ReferencePlane,
+    },
+    /// The patch between α and β contains part of the line of regression
+    /// (the cuspidal edge, where the surface folds back on itself) for
+    /// t ∈ [start, end] (the first such interval). Converting such a patch
+    /// is exact, but the result is not a manufacturable sheet; ask for it
+    /// with [`Conversion::allow_cuspidal_edge`](crate::Conversion::allow_cuspidal_edge).
+    CuspidalEdge {
+        /// Start of the first parameter interval where the edge lies in the patch.
+        start: f64,
+        /// End of that interval.
+        end: f64,
     },
     /// An interior knot of multiplicity m of a dual B-spline of degree m:
     /// the tangent planes are continuous there but the generator jumps, so
@@ -180,57 +234,24 @@ pub enum Error {
         /// The knot value.
         knot: f64,
     },
-    /// A numeric argument is outside its allowed range (a row ratio or a
-    /// continuation ratio that is not positive and finite, say).
+    /// A numeric argument is outside its allowed range.
     InvalidArgument {
-        /// Which argument, and what it must be.
-        what: &'static str,
+        /// Which argument (the message says what it must be).
+        what: Argument,
         /// The value given.
         value: f64,
     },
-    /// Two buffers that must have equal lengths do not.
+    /// An output buffer is shorter (or a pair of buffers differ in length).
     BufferLength {
         /// Length required.
         expected: usize,
         /// Length given.
         found: usize,
     },
-    /// A parameter of a surface lies outside its domain (or is NaN).
-    SurfaceParameterOutOfDomain {
-        /// Which parameter: `"t"` or `"u"`.
-        parameter: &'static str,
-        /// The parameter's value.
-        value: f64,
-        /// Start of that parameter's domain.
-        start: f64,
-        /// End of that parameter's domain.
-        end: f64,
-    },
-    /// The surface is degenerate at (t, u), so the requested object is
-    /// undefined (a point at infinity, a normal where `S_t × S_u` vanishes).
-    SurfaceDegenerate {
-        /// What could not be formed.
-        what: &'static str,
-        /// The first parameter.
-        t: f64,
-        /// The second parameter.
-        u: f64,
-    },
-    /// A control point of a surface net has a NaN or infinite coordinate.
-    ControlPointNonFinite {
-        /// Its index in the t-direction.
-        i: usize,
-        /// Its index in the u-direction.
-        j: usize,
-        /// The offending value.
-        value: f64,
-    },
-    /// A control point of a surface net is the zero vector (no point).
-    ControlPointZero {
-        /// Its index in the t-direction.
-        i: usize,
-        /// Its index in the u-direction.
-        j: usize,
+    /// The operation needs a ruled surface (degree 1 in one parameter).
+    NotRuled {
+        /// The surface's degrees (p, q) in t and u.
+        degrees: (usize, usize),
     },
     /// Two curves that must share their parameter domain do not.
     DomainMismatch {
@@ -249,23 +270,278 @@ pub enum Error {
     },
 }
 
+/// Where a bad vector sits: in a list, or in a surface's control net.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Index {
+    /// Index of an element in a list (0 for a single value).
+    Element(usize),
+    /// Control point Pᵢⱼ of a net: t-index i, u-index j.
+    Net {
+        /// Index in the t-direction.
+        i: usize,
+        /// Index in the u-direction.
+        j: usize,
+    },
+}
+
+/// What [`Error::Count`], [`Error::TooFew`], [`Error::TooMany`] and
+/// [`Error::IndexOutOfRange`] count.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Counted {
+    /// Control points or planes of a curve.
+    ControlElements,
+    /// Frame elements (one per leg).
+    FrameElements,
+    /// Per-leg bisector choices of [`FrameChoice::PerLeg`](crate::FrameChoice::PerLeg).
+    LegChoices,
+    /// Knots of a knot vector.
+    Knots,
+    /// Weights (one per point).
+    Weights,
+    /// Bézier pieces (one per non-empty span).
+    BezierPieces,
+    /// Basis functions of a knot vector.
+    BasisFunctions,
+    /// Rows of a control net (the t-direction).
+    NetRows,
+    /// Control points per row of a net (the u-direction).
+    NetColumns,
+    /// Intervals of a tessellation in t.
+    IntervalsT,
+    /// Intervals of a tessellation in u.
+    IntervalsU,
+}
+
+/// Which parameter of [`Error::ParameterOutOfDomain`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Parameter {
+    /// The curve parameter, or a surface's first parameter (along the generators' family).
+    T,
+    /// A surface's second parameter (along the generators).
+    U,
+}
+
+/// Which plane of a conversion or section.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ReferencePlane {
+    /// The first reference plane α (row u = 0).
+    Alpha,
+    /// The second reference plane β (row u = 1).
+    Beta,
+    /// The plane of a planar section.
+    Section,
+}
+
+/// What [`Error::Degenerate`] could not form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Undefined {
+    /// A finite point (the curve or surface is at infinity there).
+    FinitePoint,
+    /// A finite homogeneous derivative (it overflows).
+    FiniteDerivative,
+    /// The tangent line of a point curve (the penultimate points coincide).
+    TangentLine,
+    /// The osculating plane of a point curve (the antepenultimate points are collinear).
+    OsculatingPlane,
+    /// The generator of a curve of planes (the penultimate planes coincide).
+    Generator,
+    /// The point of regression (the antepenultimate planes share a line).
+    RegressionPoint,
+    /// The curvature (a stationary point, c′ = 0).
+    Curvature,
+    /// The torsion (an undefined osculating plane, or an overflow).
+    Torsion,
+    /// The tangent plane of a surface (`S_t × S_u` vanishes).
+    TangentPlane,
+    /// A line from Plücker coordinates (zero, non-finite or off the Klein quadric).
+    Line,
+}
+
+/// What [`Error::DegenerateElement`] found wrong with an input element.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ElementDefect {
+    /// A plane at infinity has no Euclidean normal, so no bisector.
+    PlaneAtInfinity,
+    /// The reference point lies on this plane, so it is on neither side.
+    PointOnPlane,
+    /// The section plane coincides with this control or frame plane.
+    SectionPlaneCoincides,
+}
+
+/// Why the data of [`two_view_traces`](crate::two_view_traces) fail.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TwoViewDefect {
+    /// The two reference planes coincide.
+    CoincidentReferencePlanes,
+    /// G^α does not lie in α.
+    GAlphaOffAlpha,
+    /// G^β does not lie in β.
+    GBetaOffBeta,
+    /// G^α and G^β coincide, so they span no generator.
+    CoincidentGeneratorPoints,
+    /// The further point lies in neither α nor β.
+    FurtherPointOffReferencePlanes,
+    /// The further point lies on the generator.
+    FurtherPointOnGenerator,
+    /// The tangent plane through g and the further point is a reference plane.
+    TangentPlaneIsReference(ReferencePlane),
+}
+
+/// Which numeric argument of [`Error::InvalidArgument`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Argument {
+    /// The ratio λ of the two rows of a conversion (positive and finite).
+    RowRatio,
+    /// The ratio ρ of a G¹ continuation (positive and finite).
+    ContinuationRatio,
+    /// A tolerance (non-negative and finite).
+    Tolerance,
+    /// A model size (positive and finite).
+    Size,
+}
+
+impl fmt::Display for Index {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Index::Element(i) => write!(f, "element {i}"),
+            Index::Net { i, j } => write!(f, "control point ({i}, {j})"),
+        }
+    }
+}
+
+impl fmt::Display for Counted {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Counted::ControlElements => "control elements",
+            Counted::FrameElements => "frame elements (one per leg)",
+            Counted::LegChoices => "per-leg bisector choices (one per leg)",
+            Counted::Knots => "knots",
+            Counted::Weights => "weights",
+            Counted::BezierPieces => "Bézier pieces (one per non-empty span)",
+            Counted::BasisFunctions => "basis functions",
+            Counted::NetRows => "rows of control points (t-direction)",
+            Counted::NetColumns => "control points per row (u-direction)",
+            Counted::IntervalsT => "tessellation intervals in t",
+            Counted::IntervalsU => "tessellation intervals in u",
+        })
+    }
+}
+
+impl fmt::Display for Parameter {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Parameter::T => "t",
+            Parameter::U => "u",
+        })
+    }
+}
+
+impl fmt::Display for ReferencePlane {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            ReferencePlane::Alpha => "reference plane α",
+            ReferencePlane::Beta => "reference plane β",
+            ReferencePlane::Section => "the section plane",
+        })
+    }
+}
+
+impl fmt::Display for Undefined {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Undefined::FinitePoint => "finite point (the point is at infinity)",
+            Undefined::FiniteDerivative => "finite derivative (it overflows)",
+            Undefined::TangentLine => "tangent line (the points of the penultimate step coincide)",
+            Undefined::OsculatingPlane => {
+                "osculating plane (the points of the antepenultimate step are collinear)"
+            }
+            Undefined::Generator => "generator (the planes of the penultimate step coincide)",
+            Undefined::RegressionPoint => {
+                "point of regression (the planes of the antepenultimate step share a line)"
+            }
+            Undefined::Curvature => "curvature (a stationary point)",
+            Undefined::Torsion => "torsion (no osculating plane, or an overflow)",
+            Undefined::TangentPlane => "tangent plane (S_t × S_u vanishes)",
+            Undefined::Line => "line (zero, non-finite or off the Klein quadric)",
+        })
+    }
+}
+
+impl fmt::Display for ElementDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            ElementDefect::PlaneAtInfinity => "a plane at infinity has no bisector",
+            ElementDefect::PointOnPlane => "the reference point lies on this plane",
+            ElementDefect::SectionPlaneCoincides => "the section plane coincides with this plane",
+        })
+    }
+}
+
+impl fmt::Display for TwoViewDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TwoViewDefect::CoincidentReferencePlanes => f.write_str("the reference planes coincide"),
+            TwoViewDefect::GAlphaOffAlpha => f.write_str("G^α does not lie in α"),
+            TwoViewDefect::GBetaOffBeta => f.write_str("G^β does not lie in β"),
+            TwoViewDefect::CoincidentGeneratorPoints => {
+                f.write_str("G^α and G^β coincide, so they span no generator")
+            }
+            TwoViewDefect::FurtherPointOffReferencePlanes => {
+                f.write_str("the further point lies in neither α nor β")
+            }
+            TwoViewDefect::FurtherPointOnGenerator => {
+                f.write_str("the further point lies on the generator")
+            }
+            TwoViewDefect::TangentPlaneIsReference(p) => {
+                write!(f, "the plane through the generator and the further point is {p}")
+            }
+        }
+    }
+}
+
+impl fmt::Display for Argument {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Argument::RowRatio => "row ratio (must be positive and finite)",
+            Argument::ContinuationRatio => "continuation ratio (must be positive and finite)",
+            Argument::Tolerance => "tolerance (must be non-negative and finite)",
+            Argument::Size => "model size (must be positive and finite)",
+        })
+    }
+}
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::NonFinite { index, value } => {
-                write!(f, "non-finite value {value} at index {index}")
-            }
-            Error::ZeroVector { index } => write!(f, "zero homogeneous vector at index {index}"),
+            Error::NonFinite { at, value } => write!(f, "non-finite value {value} in {at}"),
+            Error::ZeroVector { at } => write!(f, "{at} is the zero vector (no point or plane)"),
             Error::Count {
                 what,
                 expected,
                 found,
             } => write!(f, "expected {expected} {what}, found {found}"),
+            Error::TooFew { what, min, found } => {
+                write!(f, "expected at least {min} {what}, found {found}")
+            }
+            Error::TooMany { what, max, found } => {
+                write!(f, "{found} {what} asked for, at most {max} allowed")
+            }
             Error::Degree { min, max, found } => {
                 write!(
                     f,
                     "degree {found} outside the supported range {min}..={max}"
                 )
+            }
+            Error::LevelOutOfRange { level, degree } => write!(
+                f,
+                "level {level} of the de Casteljau pyramid asked for, the degree is {degree}"
+            ),
+            Error::IndexOutOfRange { what, index, count } => {
+                write!(f, "index {index} outside the {count} {what}")
             }
             Error::KnotsDecreasing {
                 index,
@@ -283,9 +559,10 @@ impl fmt::Display for Error {
                 f,
                 "the end span {index} of the domain is empty (knot {value} repeated)"
             ),
-            Error::Degenerate { what, t } => {
-                write!(f, "degenerate geometry at t = {t}: no {what}")
-            }
+            Error::Degenerate { what, t, u } => match u {
+                None => write!(f, "degenerate geometry at t = {t}: no {what}"),
+                Some(u) => write!(f, "degenerate surface at (t, u) = ({t}, {u}): no {what}"),
+            },
             Error::KnotSpanTooShort { index, length, min } => write!(
                 f,
                 "knot span ending at index {index} has length {length:e}, below the minimum {min:e}"
@@ -293,9 +570,15 @@ impl fmt::Display for Error {
             Error::EmptyDomain { start, end } => {
                 write!(f, "empty parameter domain [{start}, {end}]")
             }
-            Error::ParameterOutOfDomain { t, start, end } => {
-                write!(f, "parameter {t} outside the domain [{start}, {end}]")
-            }
+            Error::ParameterOutOfDomain {
+                parameter,
+                value,
+                start,
+                end,
+            } => write!(
+                f,
+                "parameter {parameter} = {value} outside its domain [{start}, {end}]"
+            ),
             Error::FrameOffLeg { index, distance } => write!(
                 f,
                 "frame element {index} is off the line of control elements {index} and {} (distance {distance:e})",
@@ -316,19 +599,22 @@ impl fmt::Display for Error {
             Error::DegenerateElement { what, index } => {
                 write!(f, "element {index} is degenerate: {what}")
             }
+            Error::TwoView(defect) => write!(f, "two-view construction: {defect}"),
             Error::CoincidentReferencePlanes => write!(f, "the reference planes coincide"),
             Error::ReferenceContainsGenerator { t, plane } => write!(
                 f,
-                "reference plane {} contains the generator at t = {t} (a base point)",
-                ["alpha", "beta"][(*plane).min(1)]
+                "{plane} contains the generator at t = {t} (its section has a base point there)"
             ),
-            Error::SharedGenerator { t } => {
-                write!(f, "both reference planes contain the generator at t = {t}")
-            }
-            Error::PatchAtInfinity { t, plane } => write!(
+            Error::SharedGenerator { t } => write!(
                 f,
-                "the section with reference plane {} reaches infinity at t = {t}",
-                ["alpha", "beta"][(*plane).min(1)]
+                "both reference planes contain the generator at t = {t} (α ∩ β is a generator)"
+            ),
+            Error::PatchAtInfinity { t, plane } => {
+                write!(f, "the section with {plane} reaches infinity at t = {t}")
+            }
+            Error::CuspidalEdge { start, end } => write!(
+                f,
+                "the patch contains the line of regression (a cuspidal edge) for t in [{start}, {end}]"
             ),
             Error::GeneratorJump { knot } => write!(
                 f,
@@ -338,24 +624,10 @@ impl fmt::Display for Error {
             Error::BufferLength { expected, found } => {
                 write!(f, "buffer of length {found}, expected {expected}")
             }
-            Error::SurfaceParameterOutOfDomain {
-                parameter,
-                value,
-                start,
-                end,
-            } => write!(
+            Error::NotRuled { degrees } => write!(
                 f,
-                "surface parameter {parameter} = {value} outside its domain [{start}, {end}]"
+                "a ruled surface (degree 1 in t or u) is needed, the degrees are {degrees:?}"
             ),
-            Error::SurfaceDegenerate { what, t, u } => {
-                write!(f, "degenerate surface at (t, u) = ({t}, {u}): no {what}")
-            }
-            Error::ControlPointNonFinite { i, j, value } => {
-                write!(f, "non-finite value {value} in control point ({i}, {j})")
-            }
-            Error::ControlPointZero { i, j } => {
-                write!(f, "control point ({i}, {j}) is the zero vector")
-            }
             Error::DomainMismatch { first, second } => write!(
                 f,
                 "the domains [{}, {}] and [{}, {}] differ",
@@ -372,9 +644,14 @@ impl std::error::Error for Error {}
 
 /// Checks that every component of a vector is finite.
 pub(crate) fn check_finite(v: glam::DVec4, index: usize) -> Result<(), Error> {
+    check_finite_at(v, Index::Element(index))
+}
+
+/// [`check_finite`] with any location.
+pub(crate) fn check_finite_at(v: glam::DVec4, at: Index) -> Result<(), Error> {
     for value in v.to_array() {
         if !value.is_finite() {
-            return Err(Error::NonFinite { index, value });
+            return Err(Error::NonFinite { at, value });
         }
     }
     Ok(())
@@ -382,9 +659,14 @@ pub(crate) fn check_finite(v: glam::DVec4, index: usize) -> Result<(), Error> {
 
 /// Checks that a homogeneous vector is finite and non-zero.
 pub(crate) fn check_homogeneous(v: glam::DVec4, index: usize) -> Result<(), Error> {
-    check_finite(v, index)?;
+    check_homogeneous_at(v, Index::Element(index))
+}
+
+/// [`check_homogeneous`] with any location.
+pub(crate) fn check_homogeneous_at(v: glam::DVec4, at: Index) -> Result<(), Error> {
+    check_finite_at(v, at)?;
     if v == glam::DVec4::ZERO {
-        return Err(Error::ZeroVector { index });
+        return Err(Error::ZeroVector { at });
     }
     Ok(())
 }
@@ -396,13 +678,14 @@ mod tests {
     #[test]
     fn display_names_the_numbers() {
         let e = Error::Count {
-            what: "knots",
+            what: Counted::Knots,
             expected: 7,
             found: 6,
         };
         assert_eq!(e.to_string(), "expected 7 knots, found 6");
         let e = Error::ParameterOutOfDomain {
-            t: 2.0,
+            parameter: Parameter::T,
+            value: 2.0,
             start: 0.0,
             end: 1.0,
         };
@@ -411,10 +694,16 @@ mod tests {
 
     #[test]
     fn checks() {
-        assert!(check_homogeneous(glam::DVec4::ZERO, 3) == Err(Error::ZeroVector { index: 3 }));
+        assert!(check_homogeneous(glam::DVec4::ZERO, 3)
+                == Err(Error::ZeroVector {
+                    at: Index::Element(3)
+                }));
         assert!(matches!(
             check_homogeneous(glam::DVec4::new(f64::NAN, 0.0, 0.0, 1.0), 1),
-            Err(Error::NonFinite { index: 1, .. })
+            Err(Error::NonFinite {
+                at: Index::Element(1),
+                ..
+            })
         ));
         assert!(check_homogeneous(glam::DVec4::W, 0).is_ok());
     }

@@ -71,17 +71,44 @@ mod error;
 mod projective;
 mod surface;
 
+#[doc = include_str!("../docs/math.md")]
+pub mod math {}
+
 pub use curve::{
-    BSplineCurve, BezierCurve, DualBSpline, DualBezier, KnotVector, Level, MAX_DEGREE, PlaneCurve,
-    PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
+    BSplineCurve, BezierCurve, Continuity, CurveForm, DualBSpline, DualBezier, KnotVector, Level,
+    MAX_DEGREE, PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
+    geometric_continuity,
 };
 pub use developable::{
-    CLASSIFICATION_TOLERANCE, Classification, Continuity, DevelopableKind, FrameChoice,
-    default_frame_planes, geometric_continuity, two_view_traces,
+    Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice, PlaneCurve,
+    PointCurveDevelopables, SectionLines, TwoViewTraces, default_frame_planes, two_view_traces,
 };
-pub use error::Error;
+pub use error::{
+    Argument, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane, TwoViewDefect,
+    Undefined,
+};
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
     projective_distance, wedge,
 };
 pub use surface::{CartesianPartials, Mesh, RationalSurface, developability_defect};
+
+/// Everything a program that uses the crate needs in scope: the types, and
+/// the traits whose methods they carry ([`RationalCurve`], [`PointCurve`],
+/// [`PlaneCurve`], [`PointCurveDevelopables`], [`CurveForm`], [`Element`]).
+/// `use developable::prelude::*;` is enough to call every method.
+///
+/// ```
+/// use developable::prelude::*;
+/// use glam::DVec4;
+/// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+/// assert!(u.generator(0.5).unwrap().lies_in(u.tangent_plane(0.5).unwrap()));
+/// ```
+pub mod prelude {
+    pub use crate::{
+        BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind, DualBSpline,
+        DualBezier, Element, Error, FrameChoice, KnotVector, Line, Mesh, Plane, PlaneCurve, Point,
+        PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier,
+        RationalCurve, RationalSurface, developability_defect, geometric_continuity, wedge,
+    };
+}

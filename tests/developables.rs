@@ -131,7 +131,7 @@ fn check_flat<D: Developable>(c: &D, seeds: &ReferenceSeeds) -> Result<(), TestC
     // Assumption: both rows are well-conditioned, ‖A(t)‖ ≥ 1e-3·max‖Aₖ‖ —
     // near a base point a row is the difference of much larger terms, and
     // the unit columns of the defect carry its relative error.
-    let rows = [s.row_curve(0).unwrap(), s.row_curve(1).unwrap()];
+    let rows = [s.column_curve(0).unwrap(), s.column_curve(1).unwrap()];
     let ts = interior_params(c, &SAMPLES);
     for row in &rows {
         let worst = ts

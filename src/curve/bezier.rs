@@ -7,7 +7,7 @@ use std::marker::PhantomData;
 use glam::{DVec3, DVec4};
 
 use super::kernel::{MAX_DEGREE, bezier_derivatives, de_casteljau_steps, with_copy};
-use super::{RationalCurve, frames};
+use super::{RationalCurve, frame_elements as frames};
 use crate::error::check_homogeneous;
 use crate::{Element, Error, Plane, Point, Projectivity};
 
@@ -40,10 +40,14 @@ pub struct RationalBezier<E: Element> {
     kind: PhantomData<E>,
 }
 
-/// The serialized form of a [`RationalBezier`]: its control vectors.
+/// The serialized form of a [`RationalBezier`]: the B-spline form without
+/// knots, `{"degree": m, "control": [[x, y, z, w], ...]}` (the degree is
+/// optional on input; when given it must be the number of vectors − 1).
 #[cfg(feature = "serde")]
 #[derive(serde::Serialize, serde::Deserialize)]
 struct RawBezier {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    degree: Option<usize>,
     control: Vec<DVec4>,
 }
 
@@ -51,6 +55,15 @@ struct RawBezier {
 impl<E: Element> TryFrom<RawBezier> for RationalBezier<E> {
     type Error = Error;
     fn try_from(r: RawBezier) -> Result<Self, Error> {
+        if let Some(m) = r.degree
+            && r.control.len() != m.saturating_add(1)
+        {
+            return Err(Error::Count {
+                what: crate::Counted::ControlElements,
+                expected: m.saturating_add(1),
+                found: r.control.len(),
+            });
+        }
         RationalBezier::try_new(r.control)
     }
 }
@@ -58,7 +71,10 @@ impl<E: Element> TryFrom<RawBezier> for RationalBezier<E> {
 #[cfg(feature = "serde")]
 impl<E: Element> From<RationalBezier<E>> for RawBezier {
     fn from(c: RationalBezier<E>) -> RawBezier {
-        RawBezier { control: c.control }
+        RawBezier {
+            degree: Some(c.control.len() - 1),
+            control: c.control,
+        }
     }
 }
 
@@ -73,11 +89,11 @@ impl<E: Element> RationalBezier<E> {
     /// than `MAX_DEGREE` + 1 vectors, a zero or non-finite vector.
     ///
     /// ```
-    /// use developable::{Error, Point, RationalBezier};
+    /// use developable::{Error, Index, Point, RationalBezier};
     /// use glam::DVec4;
     /// assert!(RationalBezier::<Point>::try_new(vec![DVec4::W]).is_err());
     /// assert_eq!(RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::ZERO]).unwrap_err(),
-    ///     Error::ZeroVector { index: 1 });
+    ///     Error::ZeroVector { at: Index::Element(1) });
     /// ```
     pub fn try_new(control: Vec<DVec4>) -> Result<Self, Error> {
         if control.len() < 2 || control.len() > MAX_DEGREE + 1 {
@@ -163,7 +179,8 @@ impl<E: Element> RationalBezier<E> {
     pub fn split(&self, t: f64) -> Result<(Self, Self), Error> {
         if !(t > 0.0 && t < 1.0) {
             return Err(Error::ParameterOutOfDomain {
-                t,
+                parameter: crate::Parameter::T,
+                value: t,
                 start: 0.0,
                 end: 1.0,
             });
@@ -201,7 +218,8 @@ impl<E: Element> RationalBezier<E> {
         for t in [a, b] {
             if !(0.0..=1.0).contains(&t) {
                 return Err(Error::ParameterOutOfDomain {
-                    t,
+                    parameter: crate::Parameter::T,
+                    value: t,
                     start: 0.0,
                     end: 1.0,
                 });
@@ -353,7 +371,8 @@ fn check_unit(t: f64) -> Result<(), Error> {
         Ok(())
     } else {
         Err(Error::ParameterOutOfDomain {
-            t,
+            parameter: crate::Parameter::T,
+            value: t,
             start: 0.0,
             end: 1.0,
         })

@@ -2,12 +2,13 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
+use crate::error::Counted;
 use std::marker::PhantomData;
 
 use glam::{DVec3, DVec4};
 
 use super::kernel::{MAX_DEGREE, Scratch, bspline_derivatives, de_boor_steps, with_copy};
-use super::{KnotVector, RationalBezier, RationalCurve, frames};
+use super::{KnotVector, RationalBezier, RationalCurve};
 use crate::error::check_homogeneous;
 use crate::{Element, Error, Plane, Point, Projectivity};
 
@@ -30,6 +31,20 @@ use crate::{Element, Error, Plane, Point, Projectivity};
 /// assert_eq!(c.eval(0.0).unwrap().to_cartesian(), Some(DVec3::ZERO));
 /// assert_eq!(c.eval(1.0).unwrap().to_cartesian(), Some(DVec3::Y));
 /// ```
+///
+/// # Serialized form (feature `serde`)
+///
+/// One JSON schema for every curve of the crate, of points or planes, and
+/// for the input of the `convert` example:
+///
+/// ```text
+/// {"degree": m, "knots": [u₀, …], "control": [[x, y, z, w] or [a, b, c, d], …]}
+/// ```
+///
+/// The control vectors are the normalized homogeneous vectors as stored
+/// (their signs and scales are weights: see [the notes](crate::math), §8).
+/// A [`RationalBezier`] has the same form without `"knots"`. Reading
+/// validates like [`RationalBSpline::try_new`].
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde",
@@ -42,11 +57,13 @@ pub struct RationalBSpline<E: Element> {
     kind: PhantomData<E>,
 }
 
-/// The serialized form of a [`RationalBSpline`].
+/// The serialized form of a [`RationalBSpline`] (see the type's docs):
+/// `{"degree": m, "knots": [...], "control": [[x, y, z, w], ...]}`.
 #[cfg(feature = "serde")]
 #[derive(serde::Serialize, serde::Deserialize)]
 struct RawBSpline {
-    knots: KnotVector,
+    degree: usize,
+    knots: Vec<f64>,
     control: Vec<DVec4>,
 }
 
@@ -54,7 +71,7 @@ struct RawBSpline {
 impl<E: Element> TryFrom<RawBSpline> for RationalBSpline<E> {
     type Error = Error;
     fn try_from(r: RawBSpline) -> Result<Self, Error> {
-        RationalBSpline::try_new(r.knots, r.control)
+        RationalBSpline::try_new(KnotVector::try_new(r.knots, r.degree)?, r.control)
     }
 }
 
@@ -62,7 +79,8 @@ impl<E: Element> TryFrom<RawBSpline> for RationalBSpline<E> {
 impl<E: Element> From<RationalBSpline<E>> for RawBSpline {
     fn from(c: RationalBSpline<E>) -> RawBSpline {
         RawBSpline {
-            knots: c.knots,
+            degree: c.knots.degree(),
+            knots: c.knots.knots().to_vec(),
             control: c.control,
         }
     }
@@ -79,16 +97,16 @@ impl<E: Element> RationalBSpline<E> {
     /// vector.
     ///
     /// ```
-    /// use developable::{Error, KnotVector, Plane, RationalBSpline};
+    /// use developable::{Counted, Error, KnotVector, Plane, RationalBSpline};
     /// use glam::DVec4;
     /// let knots = KnotVector::clamped_uniform(2, 4).unwrap();
     /// assert_eq!(RationalBSpline::<Plane>::try_new(knots, vec![DVec4::X; 3]).unwrap_err(),
-    ///     Error::Count { what: "control elements", expected: 4, found: 3 });
+    ///     Error::Count { what: Counted::ControlElements, expected: 4, found: 3 });
     /// ```
     pub fn try_new(knots: KnotVector, control: Vec<DVec4>) -> Result<Self, Error> {
         if control.len() != knots.control_count() {
             return Err(Error::Count {
-                what: "control elements",
+                what: Counted::ControlElements,
                 expected: knots.control_count(),
                 found: control.len(),
             });
@@ -128,7 +146,7 @@ impl<E: Element> RationalBSpline<E> {
     /// assert!(u.frame(0).unwrap().coincides(f[0]) && u.frame(1).unwrap().coincides(f[1]));
     /// ```
     pub fn from_frames(knots: KnotVector, elements: &[E], frames: &[E]) -> Result<Self, Error> {
-        Self::try_new(knots, frames::normalize_with_frames(elements, frames)?)
+        Self::try_new(knots, super::frame_elements::normalize_with_frames(elements, frames)?)
     }
 
     /// The Bézier curve as a B-spline on [0, 1].
@@ -650,16 +668,16 @@ pub(crate) fn assemble_pieces(
     }
     if next != pieces.len() {
         return Err(Error::Count {
-            what: "Bézier pieces (one per non-empty span)",
+            what: Counted::BezierPieces,
             expected: next,
             found: pieces.len(),
         });
     }
     if let Some(bad) = pieces.iter().find(|b| b.len() != p + 1) {
-        return Err(Error::Degree {
-            min: p,
-            max: p,
-            found: bad.len().saturating_sub(1),
+        return Err(Error::Count {
+            what: Counted::ControlElements,
+            expected: p + 1,
+            found: bad.len(),
         });
     }
     let mut control = Vec::with_capacity(count);

@@ -80,7 +80,8 @@ impl<E: Element> RationalBezier<E> {
     pub fn osculating_conic(&self, t: f64) -> Result<RationalBezier<E>, Error> {
         if !(0.0..=1.0).contains(&t) {
             return Err(Error::ParameterOutOfDomain {
-                t,
+                parameter: crate::Parameter::T,
+                value: t,
                 start: 0.0,
                 end: 1.0,
             });

@@ -172,7 +172,10 @@ pub fn bernstein(degree: usize, i: usize, t: f64) -> Result<f64, crate::Error> {
         });
     }
     if !t.is_finite() {
-        return Err(crate::Error::NonFinite { index: 0, value: t });
+        return Err(crate::Error::NonFinite {
+            at: crate::Index::Element(0),
+            value: t,
+        });
     }
     if i > degree {
         return Ok(0.0);
@@ -181,7 +184,10 @@ pub fn bernstein(degree: usize, i: usize, t: f64) -> Result<f64, crate::Error> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(crate::Error::NonFinite { index: i, value })
+        Err(crate::Error::NonFinite {
+            at: crate::Index::Element(i),
+            value,
+        })
     }
 }
 

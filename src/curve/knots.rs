@@ -89,15 +89,18 @@ impl KnotVector {
             });
         }
         if knots.len() < 2 * degree + 2 {
-            return Err(Error::Count {
-                what: "knots (at least 2·degree + 2)",
-                expected: 2 * degree + 2,
+            return Err(Error::TooFew {
+                what: crate::Counted::Knots,
+                min: 2 * degree + 2,
                 found: knots.len(),
             });
         }
         for (index, &value) in knots.iter().enumerate() {
             if !value.is_finite() {
-                return Err(Error::NonFinite { index, value });
+                return Err(Error::NonFinite {
+                    at: crate::Index::Element(index),
+                    value,
+                });
             }
             if index > 0 && value < knots[index - 1] {
                 return Err(Error::KnotsDecreasing {
@@ -172,18 +175,18 @@ impl KnotVector {
             });
         }
         if count < degree + 1 {
-            return Err(Error::Count {
-                what: "control elements (at least degree + 1)",
-                expected: degree + 1,
+            return Err(Error::TooFew {
+                what: crate::Counted::ControlElements,
+                min: degree + 1,
                 found: count,
             });
         }
         let spans = count - degree;
         let mut knots = Vec::new();
         if knots.try_reserve(count.saturating_add(degree + 1)).is_err() {
-            return Err(Error::Count {
-                what: "control elements (too many to allocate)",
-                expected: 0,
+            return Err(Error::TooMany {
+                what: crate::Counted::ControlElements,
+                max: usize::MAX / 2,
                 found: count,
             });
         }
@@ -201,6 +204,14 @@ impl KnotVector {
     /// ```
     pub fn bezier(degree: usize) -> Result<KnotVector, Error> {
         KnotVector::clamped_uniform(degree, degree.saturating_add(1))
+    }
+
+    /// [0^{m+1}, 1^{m+1}] for a degree the caller has validated (a curve's).
+    pub(crate) fn bezier_of_valid_degree(degree: usize) -> KnotVector {
+        debug_assert!((1..=MAX_DEGREE).contains(&degree));
+        let mut knots = vec![0.0; degree + 1];
+        knots.extend(std::iter::repeat_n(1.0, degree + 1));
+        KnotVector { knots, degree }
     }
 
     /// The Bézier knot vector for a degree already known to be valid.
@@ -309,7 +320,12 @@ impl KnotVector {
         if t >= start && t <= end {
             Ok(())
         } else {
-            Err(Error::ParameterOutOfDomain { t, start, end })
+            Err(Error::ParameterOutOfDomain {
+                parameter: crate::Parameter::T,
+                value: t,
+                start,
+                end,
+            })
         }
     }
 
@@ -505,10 +521,10 @@ impl KnotVector {
     pub fn basis_function(&self, i: usize, t: f64) -> Result<f64, Error> {
         let count = self.control_count();
         if i >= count {
-            return Err(Error::Count {
-                what: "basis function index bound",
-                expected: count,
-                found: i,
+            return Err(Error::IndexOutOfRange {
+                what: crate::Counted::BasisFunctions,
+                index: i,
+                count,
             });
         }
         self.check_parameter(t)?;
@@ -598,11 +614,14 @@ mod tests {
     fn bad_vectors() {
         assert!(matches!(
             KnotVector::try_new(vec![0.0, 0.0, 1.0, f64::NAN], 1),
-            Err(Error::NonFinite { index: 3, .. })
+            Err(Error::NonFinite {
+                at: crate::Index::Element(3),
+                ..
+            })
         ));
         assert!(matches!(
             KnotVector::try_new(vec![0.0, 0.0, 1.0], 1),
-            Err(Error::Count { .. })
+            Err(Error::TooFew { min: 4, .. })
         ));
         assert!(matches!(
             KnotVector::try_new(vec![0.0, 0.0, 1.0, 1.0], 0),

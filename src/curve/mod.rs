@@ -11,19 +11,21 @@
 mod bezier;
 mod bspline;
 mod conic;
-mod frames;
+mod continuity;
+mod form;
+mod frame_elements;
 mod kernel;
 mod knots;
-mod plane_curve;
 mod point_curve;
 mod rational_curve;
 mod roots;
 
 pub use bezier::{BezierCurve, DualBezier, RationalBezier};
 pub use bspline::{BSplineCurve, DualBSpline, RationalBSpline};
+pub use continuity::{Continuity, geometric_continuity};
+pub use form::CurveForm;
 pub use kernel::{Level, MAX_DEGREE, bernstein};
 pub use knots::KnotVector;
-pub use plane_curve::PlaneCurve;
 pub use point_curve::PointCurve;
 pub use rational_curve::RationalCurve;
 
@@ -33,6 +35,7 @@ pub(crate) use kernel::{bspline_derivatives, de_boor_steps, with_copy};
 pub(crate) use point_curve::cartesian_from_homogeneous;
 pub(crate) use roots::bernstein_roots;
 
+use crate::error::Counted;
 use glam::{DVec3, DVec4};
 
 use crate::Error;
@@ -41,7 +44,7 @@ use crate::Error;
 fn weighted_vectors(points: &[DVec3], weights: &[f64]) -> Result<Vec<DVec4>, Error> {
     if points.len() != weights.len() {
         return Err(Error::Count {
-            what: "weights",
+            what: Counted::Weights,
             expected: points.len(),
             found: weights.len(),
         });
@@ -63,11 +66,7 @@ fn weighted_vectors(points: &[DVec3], weights: &[f64]) -> Result<Vec<DVec4>, Err
 /// vectors; returns that length.
 fn check_level(degree: usize, r: usize, buffer: usize) -> Result<usize, Error> {
     if r > degree {
-        return Err(Error::Degree {
-            min: 0,
-            max: degree,
-            found: r,
-        });
+        return Err(Error::LevelOutOfRange { level: r, degree });
     }
     let len = degree - r + 1;
     if buffer < len {

@@ -1,11 +1,12 @@
 //! What only a curve of points has: Cartesian derivatives, curvature,
 //! torsion, tangent line and osculating plane.
 
+use crate::error::Undefined;
 use glam::{DVec3, DVec4};
 
 use super::RationalCurve;
 use crate::projective::DEPENDENCE_TOLERANCE;
-use crate::{Error, Line, Plane, Point, wedge};
+use crate::{Error, Line, Plane, Point};
 
 /// Cartesian differential geometry of a rational curve of points
 /// (implemented for every [`RationalCurve`] of [`Point`]s).
@@ -59,8 +60,9 @@ pub trait PointCurve: RationalCurve<Element = Point> {
         let mut h = [DVec4::ZERO; 4];
         self.derivatives_into(t, &mut h)?;
         cartesian_from_homogeneous(h).ok_or(Error::Degenerate {
-            what: "finite point",
+            what: Undefined::FinitePoint,
             t,
+            u: None,
         })
     }
 
@@ -82,8 +84,9 @@ pub trait PointCurve: RationalCurve<Element = Point> {
         let k = d1.cross(d2).length() / (speed * speed * speed);
         if speed == 0.0 || !k.is_finite() {
             return Err(Error::Degenerate {
-                what: "curvature (stationary point)",
+                what: Undefined::Curvature,
                 t,
+                u: None,
             });
         }
         Ok(k)
@@ -106,23 +109,26 @@ pub trait PointCurve: RationalCurve<Element = Point> {
         let b = d1.cross(d2);
         if !(b.length() > DEPENDENCE_TOLERANCE * d1.length() * d2.length()) {
             return Err(Error::Degenerate {
-                what: "torsion (undefined osculating plane)",
+                what: Undefined::Torsion,
                 t,
+                u: None,
             });
         }
         let tau = b.dot(d3) / b.length_squared();
         if !tau.is_finite() {
             return Err(Error::Degenerate {
-                what: "torsion (overflow)",
+                what: Undefined::Torsion,
                 t,
+                u: None,
             });
         }
         Ok(tau)
     }
 
     /// The tangent line at t, spanned by the two points of the penultimate
-    /// de Casteljau / de Boor step (`MATH.md` §2). Errors where they
-    /// coincide (a singular point).
+    /// de Casteljau / de Boor step (`MATH.md` §2): the point-curve name of
+    /// [`RationalCurve::tangent`]. Errors where they coincide (a singular
+    /// point).
     ///
     /// ```
     /// use developable::{BezierCurve, PointCurve, RationalCurve};
@@ -132,20 +138,12 @@ pub trait PointCurve: RationalCurve<Element = Point> {
     /// assert!(l.contains(c.eval(0.3).unwrap()));
     /// ```
     fn tangent_line(&self, t: f64) -> Result<Line, Error> {
-        let [a, b] = self.penultimate(t)?;
-        let deg = || Error::Degenerate {
-            what: "tangent line",
-            t,
-        };
-        let (p, q) = (
-            Point::try_from_homogeneous(a).map_err(|_| deg())?,
-            Point::try_from_homogeneous(b).map_err(|_| deg())?,
-        );
-        Line::from_points(p, q).ok_or_else(deg)
+        self.tangent(t)
     }
 
     /// The osculating plane at t, spanned by the three points of the
-    /// antepenultimate step. Errors for degree 1 and where they are
+    /// antepenultimate step: the point-curve name of
+    /// [`RationalCurve::osculant`]. Errors for degree 1 and where they are
     /// collinear.
     ///
     /// ```
@@ -156,13 +154,7 @@ pub trait PointCurve: RationalCurve<Element = Point> {
     /// # use developable::Element;
     /// ```
     fn osculating_plane(&self, t: f64) -> Result<Plane, Error> {
-        let [a, b, c] = self.antepenultimate(t)?;
-        let deg = || Error::Degenerate {
-            what: "osculating plane",
-            t,
-        };
-        let p = |v| Point::try_from_homogeneous(v).map_err(|_| deg());
-        wedge(p(a)?, p(b)?, p(c)?).ok_or_else(deg)
+        self.osculant(t)
     }
 }
 

@@ -264,6 +264,75 @@ pub trait RationalCurve {
         Ok(out)
     }
 
+    /// The tangent at t: the line of the two elements of the penultimate
+    /// de Casteljau / de Boor step (`MATH.md` §2–3) — for a curve of points
+    /// their join, the tangent line ([`PointCurve::tangent_line`]); for a
+    /// curve of planes their meet, the generator
+    /// (`PlaneCurve::generator`). One algorithm for both kinds, by duality:
+    ///
+    /// ```text
+    /// T(t) = A₀^{m−1}(t) ∨ A₁^{m−1}(t)   (points: join;  planes: meet)
+    /// ```
+    ///
+    /// Errors ([`Error::Degenerate`] with [`Undefined::TangentLine`](crate::Undefined::TangentLine) or
+    /// [`Undefined::Generator`](crate::Undefined::Generator)) where the two elements coincide.
+    ///
+    /// [`PointCurve::tangent_line`]: crate::PointCurve::tangent_line
+    ///
+    /// ```
+    /// use developable::{BezierCurve, DualBezier, Plane, RationalCurve};
+    /// use glam::{DVec3, DVec4};
+    /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0, 2.0, 1.0]).unwrap();
+    /// assert!(c.tangent(0.3).unwrap().contains(c.eval(0.3).unwrap()));
+    /// // Dually: the generator at t = 0 of a curve of planes is the line of its first two planes.
+    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    /// let g = u.tangent(0.0).unwrap();
+    /// assert!(g.lies_in(Plane::YZ) && g.lies_in(Plane::ZX));
+    /// ```
+    fn tangent(&self, t: f64) -> Result<crate::Line, Error> {
+        let [a, b] = self.penultimate(t)?;
+        let undefined = || Error::Degenerate {
+            what: <Self::Element as crate::projective::Sealed>::TANGENT,
+            t,
+            u: None,
+        };
+        let a = Self::Element::try_from_vector(a).map_err(|_| undefined())?;
+        let b = Self::Element::try_from_vector(b).map_err(|_| undefined())?;
+        <Self::Element as crate::projective::Sealed>::line_of(a, b).ok_or_else(undefined)
+    }
+
+    /// The osculant at t: the dual element of the three elements of the
+    /// antepenultimate step — for a curve of points the plane through
+    /// them, the osculating plane; for a curve of planes their common
+    /// point, the point of regression (a cone's vertex). One algorithm for
+    /// both kinds, by duality:
+    ///
+    /// ```text
+    /// O(t) = A₀^{m−2}(t) ∧ A₁^{m−2}(t) ∧ A₂^{m−2}(t)
+    /// ```
+    ///
+    /// Errors for degree 1 and ([`Error::Degenerate`] with
+    /// [`Undefined::OsculatingPlane`](crate::Undefined::OsculatingPlane) or [`Undefined::RegressionPoint`](crate::Undefined::RegressionPoint))
+    /// where the three elements are dependent.
+    ///
+    /// ```
+    /// use developable::{DualBezier, RationalCurve};
+    /// use glam::{DVec3, DVec4};
+    /// // D₀*, D₁*, D₂* meet in the first point of regression, (0, 0, 1).
+    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    /// assert_eq!(u.osculant(0.0).unwrap().to_cartesian(), Some(DVec3::Z));
+    /// ```
+    fn osculant(&self, t: f64) -> Result<<Self::Element as Element>::Dual, Error> {
+        let [a, b, c] = self.antepenultimate(t)?;
+        let undefined = || Error::Degenerate {
+            what: <Self::Element as crate::projective::Sealed>::OSCULANT,
+            t,
+            u: None,
+        };
+        let e = |v| Self::Element::try_from_vector(v).map_err(|_| undefined());
+        crate::wedge(e(a)?, e(b)?, e(c)?).ok_or_else(undefined)
+    }
+
     /// The frame element Fᵢ = Dᵢ + Dᵢ₊₁ of leg i, `None` when i is not a
     /// leg or the vector vanishes (the two elements coincide).
     ///
@@ -276,7 +345,7 @@ pub trait RationalCurve {
     /// assert!(c.frame(1).is_none());
     /// ```
     fn frame(&self, i: usize) -> Option<Self::Element> {
-        let f = super::frames::frame_vector(self.control_vectors(), i)?;
+        let f = super::frame_elements::frame_vector(self.control_vectors(), i)?;
         Self::Element::try_from_vector(f).ok()
     }
 
@@ -303,7 +372,7 @@ pub trait RationalCurve {
     /// assert!(u.generator(1.0).unwrap().coincides(v.generator(0.0).unwrap()));
     /// ```
     fn g1_continuation(&self, ratio: f64) -> Result<[Self::Element; 2], Error> {
-        crate::developable::g1_continuation(self, ratio)
+        super::continuity::g1_continuation(self, ratio)
     }
 
     /// The point λ of leg i of the projective control polygon (`MATH.md` §2,

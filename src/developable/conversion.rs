@@ -6,10 +6,14 @@
 
 use glam::DVec4;
 
-use super::products::{common_scale, join_spans_raw, section_vectors};
-use crate::curve::bernstein_roots;
+use super::products::{
+    Piece, check_generator_jumps, join_spans_raw, regression_vectors, section_vectors,
+};
+use crate::curve::{bernstein_roots, bezier_value};
+use crate::error::{ReferencePlane};
+use crate::projective::wedge_vectors;
 use crate::{
-    DualBSpline, DualBezier, Element, Error, KnotVector, Plane, RationalCurve, RationalSurface,
+    CurveForm, Element, Error, KnotVector, MAX_DEGREE, Plane, RationalSurface,
 };
 
 /// Relative size below which a row vector at a root of its weight counts
@@ -19,19 +23,46 @@ use crate::{
 /// leaves a value of the order of the scale.
 const BASE_POINT_TOLERANCE: f64 = 1e-9;
 
-/// Two raw rows over their knot vector, with the per-span Bézier points
-/// (span, vectors) of each row for the root search.
+/// Options of [`PlaneCurve::to_tensor_product_with`](crate::PlaneCurve::to_tensor_product_with).
+///
+/// ```
+/// use developable::Conversion;
+/// let c = Conversion { ratio: 2.0, ..Conversion::default() };
+/// assert!(!c.allow_cuspidal_edge);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Conversion {
+    /// The ratio λ > 0 of the β row to the α row (eq. 12): it only
+    /// reparameterizes the generators, u ↦ λu/((1 − u) + λu). Default 1.
+    pub ratio: f64,
+    /// Convert a patch that contains part of the line of regression (the
+    /// cuspidal edge, where the surface folds back) instead of failing
+    /// with [`Error::CuspidalEdge`]. Default `false`.
+    pub allow_cuspidal_edge: bool,
+}
+
+impl Default for Conversion {
+    fn default() -> Self {
+        Conversion {
+            ratio: 1.0,
+            allow_cuspidal_edge: false,
+        }
+    }
+}
+
+/// Two raw rows over their knot vector, with the per-span Bézier vectors
+/// of each row for the root search.
 struct Rows {
     knots: KnotVector,
     rows: [Vec<DVec4>; 2],
-    pieces: [Vec<(f64, f64, Vec<DVec4>)>; 2],
+    pieces: [Vec<Piece>; 2],
 }
 
 fn check_inputs(m: usize, alpha: Plane, beta: Plane, ratio: f64) -> Result<(), Error> {
     super::products::check_product_degree(m, 2, 2)?;
     if !(ratio > 0.0 && ratio.is_finite()) {
         return Err(Error::InvalidArgument {
-            what: "row ratio (must be positive and finite)",
+            what: crate::Argument::RowRatio,
             value: ratio,
         });
     }
@@ -45,14 +76,14 @@ fn check_inputs(m: usize, alpha: Plane, beta: Plane, ratio: f64) -> Result<(), E
 
 /// The first parameter where a row's weight vanishes, and whether the
 /// whole row vector vanishes there (a base point).
-fn first_weight_root(pieces: &[(f64, f64, Vec<DVec4>)]) -> Option<(f64, bool)> {
+fn first_weight_root(pieces: &[Piece]) -> Option<(f64, bool)> {
     let scale = pieces
         .iter()
-        .flat_map(|(_, _, v)| v.iter().map(|x| x.length()))
+        .flat_map(|p| p.vectors.iter().map(|x| x.length()))
         .fold(0.0_f64, f64::max);
     let mut best: Option<(f64, bool)> = None;
-    for (a, b, piece) in pieces {
-        let w: Vec<f64> = piece.iter().map(|v| v.w).collect();
+    for Piece { a, b, vectors } in pieces {
+        let w: Vec<f64> = vectors.iter().map(|v| v.w).collect();
         let mut roots = Vec::new();
         if !bernstein_roots(&w, *a, *b, scale, &mut roots) {
             roots.push(*a); // the weight vanishes on the whole span
@@ -61,7 +92,7 @@ fn first_weight_root(pieces: &[(f64, f64, Vec<DVec4>)]) -> Option<(f64, bool)> {
             if best.is_some_and(|(t0, _)| t0 <= t) {
                 continue;
             }
-            let value = crate::curve::bezier_value(piece, (t - a) / (b - a));
+            let value = bezier_value(vectors, (t - a) / (b - a));
             best = Some((t, value.length() <= BASE_POINT_TOLERANCE * scale));
         }
     }
@@ -71,7 +102,11 @@ fn first_weight_root(pieces: &[(f64, f64, Vec<DVec4>)]) -> Option<(f64, bool)> {
 /// Checks base points and infinity, orients the rows so that u ∈ [0, 1]
 /// runs through the finite segment between α and β, applies the ratio
 /// and builds the surface.
-fn finish(mut rows: Rows, ratio: f64) -> Result<RationalSurface, Error> {
+fn finish<C: CurveForm<Element = Plane>>(
+    curve: &C,
+    mut rows: Rows,
+    ratio: f64,
+) -> Result<RationalSurface, Error> {
     let roots = [
         first_weight_root(&rows.pieces[0]),
         first_weight_root(&rows.pieces[1]),
@@ -79,9 +114,13 @@ fn finish(mut rows: Rows, ratio: f64) -> Result<RationalSurface, Error> {
     if let (Some((ta, true)), Some((tb, true))) = (roots[0], roots[1])
         && (ta - tb).abs() <= 1e-9 * (rows.knots.domain().1 - rows.knots.domain().0)
     {
+        // Both rows vanish: either the generator itself is undefined there
+        // (two coincident planes of the penultimate step, e.g. equal
+        // consecutive control planes at an end) or α ∩ β is that generator.
+        curve.tangent(ta)?;
         return Err(Error::SharedGenerator { t: ta });
     }
-    for (plane, root) in roots.iter().enumerate() {
+    for (root, plane) in roots.iter().zip([ReferencePlane::Alpha, ReferencePlane::Beta]) {
         match *root {
             Some((t, true)) => return Err(Error::ReferenceContainsGenerator { t, plane }),
             Some((t, false)) => return Err(Error::PatchAtInfinity { t, plane }),
@@ -92,8 +131,8 @@ fn finish(mut rows: Rows, ratio: f64) -> Result<RationalSurface, Error> {
     // (1 − u)·w_α + u·w_β ≠ 0 for u ∈ [0, 1].
     // The weight at the start of the domain is the first Bézier weight.
     let (wa, wb) = (
-        rows.pieces[0][0].2[0].w.signum(),
-        rows.pieces[1][0].2[0].w.signum(),
+        rows.pieces[0][0].vectors[0].w.signum(),
+        rows.pieces[1][0].vectors[0].w.signum(),
     );
     // Same sign for both rows, and positive weights (what NURBS consumers expect).
     let (fa, fb) = (wa, if wa == wb { ratio * wa } else { -ratio * wa });
@@ -109,152 +148,154 @@ fn finish(mut rows: Rows, ratio: f64) -> Result<RationalSurface, Error> {
     RationalSurface::try_new(rows.knots, knots_u, net)
 }
 
-impl DualBezier {
-    /// The developable patch between two reference planes α and β as a
-    /// rational tensor-product Bézier surface of degree (2m − 2, 1)
-    /// (eq. 12): row u = 0 is the section with α, row u = 1 the section with
-    /// β ([`DualBezier::section`], eq. 11), so the lines t = const are the
-    /// generators:
-    ///
-    /// ```text
-    /// S(t, u) = Σₖ Σⱼ B_k^{2m−2}(t)·B_j^1(u)·P_{k,j},   P_{k,0} = P_k(α),  P_{k,1} = λ·P_k(β)
-    /// ```
-    ///
-    /// It never uses the line of regression, so cones, cylinders and
-    /// surfaces near them convert exactly. The sign of λ is chosen so that
-    /// u ∈ [0, 1] spans the finite segment between α and β (the weights of
-    /// both rows get the same sign), |λ| = 1; see
-    /// [`DualBezier::to_tensor_product_with_ratio`]. Errors: m < 2, α = β
-    /// ([`Error::CoincidentReferencePlanes`]), a reference plane containing a
-    /// generator ([`Error::ReferenceContainsGenerator`], both:
-    /// [`Error::SharedGenerator`]), a section through infinity
-    /// ([`Error::PatchAtInfinity`]), each with the first such parameter.
-    ///
-    /// ```
-    /// use developable::{DualBezier, Plane, PlaneCurve, Point, RationalCurve};
-    /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
-    ///     DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::new(-0.3, -1.0, 0.5, -1.2)]).unwrap();
-    /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap(); // z = 0.5
-    /// let s = u.to_tensor_product(Plane::XY, beta).unwrap();
-    /// assert_eq!(s.degrees(), (4, 1));
-    /// let x = Point::try_from_homogeneous(s.eval_homogeneous(0.3, 0.6).unwrap()).unwrap();
-    /// assert!(u.eval(0.3).unwrap().contains(x) && u.generator(0.3).unwrap().contains(x));
-    /// ```
-    pub fn to_tensor_product(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
-        self.to_tensor_product_with_ratio(alpha, beta, 1.0)
+/// The developable between α and β as one rational surface of degree
+/// (2m − 2, 1) in the same form as the curve (eq. 12; see
+/// [`PlaneCurve::to_tensor_product`](crate::PlaneCurve::to_tensor_product)).
+pub(crate) fn convert<C: CurveForm<Element = Plane>>(
+    curve: &C,
+    alpha: Plane,
+    beta: Plane,
+    options: &Conversion,
+) -> Result<RationalSurface, Error> {
+    let m = curve.degree();
+    check_inputs(m, alpha, beta, options.ratio)?;
+    check_generator_jumps(curve)?;
+    let join = |g: Plane| {
+        let g = g.homogeneous();
+        join_spans_raw(curve, 2 * m - 2, |mu| m - 1 + mu, 1, |b| {
+            section_vectors(b, g)
+        })
+    };
+    let (a, b) = (join(alpha)?, join(beta)?);
+    if !options.allow_cuspidal_edge
+        && let Some(&(start, end)) = cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces).first()
+    {
+        return Err(Error::CuspidalEdge { start, end });
     }
-
-    /// [`DualBezier::to_tensor_product`] with the β row scaled by λ > 0
-    /// (the paper's remark after eq. 12: the ratio of the two rows only
-    /// reparameterizes the generators, u ↦ λu/((1 − u) + λu)).
-    ///
-    /// ```
-    /// use developable::{DualBezier, Plane};
-    /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
-    ///     DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
-    /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
-    /// let (a, b) = (u.to_tensor_product(Plane::XY, beta).unwrap(),
-    ///     u.to_tensor_product_with_ratio(Plane::XY, beta, 3.0).unwrap());
-    /// // Same generator, other point on it: u = ¼ with λ = 3 is u = ½ with λ = 1.
-    /// let (p, q) = (a.point(0.4, 0.5).unwrap(), b.point(0.4, 0.25).unwrap());
-    /// assert!((p - q).length() < 1e-14);
-    /// assert!(u.to_tensor_product_with_ratio(Plane::XY, beta, -1.0).is_err());
-    /// ```
-    pub fn to_tensor_product_with_ratio(
-        &self,
-        alpha: Plane,
-        beta: Plane,
-        ratio: f64,
-    ) -> Result<RationalSurface, Error> {
-        check_inputs(self.degree(), alpha, beta, ratio)?;
-        let b = common_scale(self.control_vectors());
-        let row = |g: Plane| section_vectors(&b, g.homogeneous());
-        let (a_row, b_row) = (row(alpha), row(beta));
-        let p = a_row.len() - 1;
-        finish(
-            Rows {
-                knots: KnotVector::bezier(p)?,
-                pieces: [
-                    vec![(0.0, 1.0, a_row.clone())],
-                    vec![(0.0, 1.0, b_row.clone())],
-                ],
-                rows: [a_row, b_row],
-            },
-            ratio,
-        )
-    }
+    finish(
+        curve,
+        Rows {
+            knots: a.knots,
+            rows: [a.control, b.control],
+            pieces: [a.pieces, b.pieces],
+        },
+        options.ratio,
+    )
 }
 
-impl DualBSpline {
-    /// The developable between α and β as one NURBS surface of degree
-    /// (2m − 2, 1): the rows are the sections with α and β
-    /// ([`DualBSpline::section`]): C^{m−μ−1} at a knot of multiplicity μ,
-    /// which appears with multiplicity m − 1 + μ; each span reproduces the
-    /// Bézier conversion of the span (divided by the span length, `MATH.md`
-    /// §4). Orientation, ratio and errors as for
-    /// [`DualBezier::to_tensor_product`], plus [`Error::GeneratorJump`] for
-    /// a knot of multiplicity m (see
-    /// [`DualBSpline::split_at_generator_jumps`]).
-    ///
-    /// ```
-    /// use developable::{DualBSpline, KnotVector, Plane, PlaneCurve, Point, RationalCurve};
-    /// use glam::DVec4;
-    /// let u = DualBSpline::try_new(KnotVector::clamped_uniform(3, 5).unwrap(), vec![
-    ///     DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
-    ///     DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::new(-0.3, -1.0, 0.5, -1.2),
-    ///     DVec4::new(0.5, -0.8, 0.3, -1.0)]).unwrap();
-    /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
-    /// let s = u.to_tensor_product(Plane::XY, beta).unwrap();
-    /// assert_eq!(s.knots_t().multiplicity(0.5), 3); // m − 1 + μ = 2 + 1
-    /// let x = Point::try_from_homogeneous(s.eval_homogeneous(0.7, 0.4).unwrap()).unwrap();
-    /// assert!(u.generator(0.7).unwrap().contains(x));
-    /// ```
-    pub fn to_tensor_product(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
-        self.to_tensor_product_with_ratio(alpha, beta, 1.0)
+/// The parameter intervals where the line of regression lies inside the
+/// patch between α and β (see [`cuspidal_intervals`]), from the rows'
+/// Bézier pieces.
+fn cuspidal_in<C: CurveForm<Element = Plane>>(
+    curve: &C,
+    alpha: Plane,
+    beta: Plane,
+    rows_a: &[Piece],
+    rows_b: &[Piece],
+) -> Vec<(f64, f64)> {
+    let (al, be) = (alpha.homogeneous(), beta.homogeneous());
+    let common = super::products::common_factor(curve.control_vectors());
+    let m = curve.degree();
+    // The Bernstein coefficients of R (degree 3m − 6) while the root finder
+    // takes them; above that, breakpoints by sampling.
+    let mut regression = Vec::new();
+    curve.visit_bezier_pieces(&mut |_, _, bezier| {
+        let scaled: Vec<DVec4> = bezier.iter().map(|v| *v / common).collect();
+        regression.push((3 * m - 6 <= MAX_DEGREE).then(|| regression_vectors(&scaled)));
+    });
+    let scale = |v: &[DVec4]| v.iter().map(|x| x.length()).fold(0.0_f64, f64::max);
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for ((r, pa), pb) in regression.iter().zip(rows_a).zip(rows_b) {
+        let (lo, hi) = (pa.a, pa.b);
+        // Sign changes of the inside test happen only at roots of its
+        // factors α·R, β·R, β·A, α·B (A, B: the rows; their weights have
+        // no roots once the patch is finite).
+        let mut breaks = vec![lo, hi];
+        let mut factors = vec![(&pa.vectors, be), (&pb.vectors, al)];
+        match r {
+            Some(r) => factors.extend([(r, al), (r, be)]),
+            None => {
+                let n = 8 * (3 * m - 6);
+                breaks.extend((1..n).map(|k| lo + (hi - lo) * k as f64 / n as f64));
+            }
+        }
+        for (vectors, plane) in factors {
+            let f: Vec<f64> = vectors.iter().map(|v| v.dot(plane)).collect();
+            // A factor that vanishes identically makes the test false on the span.
+            bernstein_roots(&f, lo, hi, scale(vectors) * plane.length(), &mut breaks);
+        }
+        breaks.retain(|t| t.is_finite());
+        breaks.sort_by(f64::total_cmp);
+        breaks.dedup();
+        for w in breaks.windows(2) {
+            let (t0, t1) = (w[0], w[1]);
+            let t = 0.5 * (t0 + t1);
+            let s = (t - lo) / (hi - lo);
+            // R(t) from the antepenultimate planes (the same point as the
+            // Bernstein form, up to a positive factor).
+            let Ok([u0, u1, u2]) = curve.antepenultimate(t) else {
+                continue;
+            };
+            let r = wedge_vectors(u0 / common, u1 / common, u2 / common);
+            let x = [r, bezier_value(&pa.vectors, s), bezier_value(&pb.vectors, s)];
+            if inside(x, al, be) {
+                match out.last_mut() {
+                    Some(last) if last.1 >= t0 => last.1 = t1,
+                    _ => out.push((t0, t1)),
+                }
+            }
+        }
     }
+    out
+}
 
-    /// [`DualBSpline::to_tensor_product`] with the β row scaled by λ > 0
-    /// (see [`DualBezier::to_tensor_product_with_ratio`]).
-    ///
-    /// ```
-    /// use developable::{DualBSpline, KnotVector, Plane};
-    /// use glam::DVec4;
-    /// let u = DualBSpline::try_new(KnotVector::clamped_uniform(2, 4).unwrap(), vec![
-    ///     DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
-    ///     DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::new(-0.2, -1.0, 0.3, -1.0)]).unwrap();
-    /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
-    /// let s = u.to_tensor_product_with_ratio(Plane::XY, beta, 2.0).unwrap();
-    /// assert!((s.point(0.6, 1.0).unwrap().z - 0.5).abs() < 1e-15); // row u = 1 lies in β
-    /// ```
-    pub fn to_tensor_product_with_ratio(
-        &self,
-        alpha: Plane,
-        beta: Plane,
-        ratio: f64,
-    ) -> Result<RationalSurface, Error> {
-        let m = self.degree();
-        check_inputs(m, alpha, beta, ratio)?;
-        self.check_generator_jumps()?;
-        let join = |g: Plane| {
-            let g = g.homogeneous();
-            join_spans_raw(
-                self,
-                2 * m - 2,
-                |mu| m - 1 + mu,
-                1,
-                |b| section_vectors(b, g),
-            )
-        };
-        let (a, b) = (join(alpha)?, join(beta)?);
-        finish(
-            Rows {
-                knots: a.knots,
-                rows: [a.control, b.control],
-                pieces: [a.pieces, b.pieces],
-            },
-            ratio,
-        )
-    }
+/// Whether the point R lies strictly inside the segment of its generator
+/// between A ∈ α and B ∈ β (all on one line): with Â = A/w_A, B̂ = B/w_B,
+/// R̂ = (1 − u)·Â + u·B̂ has u = α·R̂/α·B̂ and 1 − u = β·R̂/β·Â, so
+///
+/// ```text
+/// 0 < u < 1   ⇔   (α·R)(β·R)(α·B)(β·A)·w_A·w_B > 0
+/// ```
+///
+/// (the squares w_R² and the two weights' squares dropped). Each factor
+/// counts as zero below 1e-12 of its scale (then: not inside).
+fn inside([r, a, b]: [DVec4; 3], alpha: DVec4, beta: DVec4) -> bool {
+    let sign = |x: f64, scale: f64| {
+        if x.abs() <= 1e-12 * scale {
+            0.0
+        } else {
+            x.signum()
+        }
+    };
+    let (la, lb) = (alpha.length(), beta.length());
+    let factors = [
+        sign(alpha.dot(r), la * r.length()),
+        sign(beta.dot(r), lb * r.length()),
+        sign(alpha.dot(b), la * b.length()),
+        sign(beta.dot(a), lb * a.length()),
+        sign(a.w, a.length()),
+        sign(b.w, b.length()),
+    ];
+    factors.iter().product::<f64>() > 0.0
+}
+
+/// The parameter intervals [t₀, t₁] on which the patch between α and β
+/// contains the line of regression (see
+/// [`PlaneCurve::cuspidal_intervals`](crate::PlaneCurve::cuspidal_intervals)).
+pub(crate) fn cuspidal_intervals<C: CurveForm<Element = Plane>>(
+    curve: &C,
+    alpha: Plane,
+    beta: Plane,
+) -> Result<Vec<(f64, f64)>, Error> {
+    let m = curve.degree();
+    check_inputs(m, alpha, beta, 1.0)?;
+    check_generator_jumps(curve)?;
+    let join = |g: Plane| {
+        let g = g.homogeneous();
+        join_spans_raw(curve, 2 * m - 2, |mu| m - 1 + mu, 1, |b| {
+            section_vectors(b, g)
+        })
+    };
+    let (a, b) = (join(alpha)?, join(beta)?);
+    Ok(cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces))
 }

@@ -13,20 +13,22 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 mod classify;
-mod continuity;
 mod conversion;
 mod convexity;
-mod frames;
+mod default_frames;
+mod plane_curve;
+mod point_curve;
 mod products;
-mod regression;
 mod section;
 mod svd;
 
 pub(crate) use classify::classify;
-pub(crate) use continuity::g1_continuation;
 pub(crate) use convexity::convexity_criterion;
 
 pub use classify::{CLASSIFICATION_TOLERANCE, Classification, DevelopableKind};
-pub use continuity::{Continuity, geometric_continuity};
-pub use frames::{FrameChoice, default_frame_planes};
+pub use conversion::Conversion;
+pub use default_frames::{Bisector, FrameChoice, default_frame_planes};
+pub use point_curve::PointCurveDevelopables;
+pub use section::{SectionLines, TwoViewTraces};
+pub use plane_curve::PlaneCurve;
 pub use section::two_view_traces;

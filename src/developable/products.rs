@@ -1,9 +1,14 @@
 //! The multilinear wedge products of Bernstein sums behind the section
-//! curves (eq. 10–11) and the line of regression (`MATH.md` §3–4).
+//! curves (eq. 10–11) and the line of regression (`MATH.md` §3–4),
+//! written once for both forms (a Bézier curve is a one-span B-spline) and
+//! both kinds: C ∧ C′ ∧ γ is the section of a curve of planes with a plane
+//! γ and the cone from a point γ over a curve of points; C ∧ C′ ∧ C″ is
+//! the line of regression of a curve of planes and the osculating planes
+//! of a curve of points.
 
 use glam::DVec4;
 
-use crate::{Error, MAX_DEGREE};
+use crate::{CurveForm, Element, Error, KnotVector, MAX_DEGREE, RationalCurve};
 
 /// Checks that a dual curve of degree m yields a point curve of degree
 /// k·m − c (sections: 2m − 2, the line of regression: 3m − 6) of degree
@@ -90,14 +95,6 @@ pub(crate) fn common_factor(control: &[DVec4]) -> f64 {
     crate::projective::taming_factor(s)
 }
 
-/// The control vectors divided by [`common_factor`] (one factor for all,
-/// so the curve is unchanged): products of three of them can then neither
-/// overflow nor underflow.
-pub(crate) fn common_scale(control: &[DVec4]) -> Vec<DVec4> {
-    let s = common_factor(control);
-    control.iter().map(|v| *v / s).collect()
-}
-
 /// Negates all vectors when their weights sum to a negative number: X and
 /// −X describe the same curve, and positive weights are what NURBS
 /// consumers expect. Apply to a whole curve, never to one span of it.
@@ -109,34 +106,39 @@ pub(crate) fn prefer_positive_weights(v: &mut [DVec4]) {
     }
 }
 
-/// A joined B-spline point curve before validation: its knot vector, raw
-/// control vectors (possibly zero) and the raw per-span Bézier points.
+/// A joined curve before validation: its knot vector, raw control
+/// vectors (possibly zero) and the raw per-span Bézier vectors.
 pub(crate) struct JoinedSpans {
     pub knots: crate::KnotVector,
     pub control: Vec<DVec4>,
-    pub pieces: Vec<(f64, f64, Vec<DVec4>)>,
+    pub pieces: Vec<Piece>,
 }
 
-/// Per-span point curves computed from the Bézier pieces of a dual
-/// B-spline, joined over the clamped knot vector of the given degree whose
-/// interior knots have multiplicity `multiplicity(μ)` (μ: the knot's
-/// multiplicity in the dual curve). Each span's Bézier points `piece(b)`
-/// are in the span's local parameter s = (t − a)/h; a product of r
-/// derivatives picks up hʳ, so they are divided by `h^power` (`MATH.md`
-/// §4: the span-length factor) before joining. Returns the knot vector,
-/// the raw control vectors (possibly zero) and the raw per-span Bézier
-/// points with their spans.
-pub(crate) fn join_spans_raw(
-    curve: &crate::DualBSpline,
+/// One span [a, b] of a curve with its Bézier vectors in the local
+/// parameter s = (t − a)/(b − a).
+pub(crate) struct Piece {
+    pub a: f64,
+    pub b: f64,
+    pub vectors: Vec<DVec4>,
+}
+
+/// Per-span products computed from the Bézier pieces of a curve (Bézier:
+/// one span over [0, 1]), joined over the clamped knot vector of the given
+/// degree whose interior knots have multiplicity `multiplicity(μ)` (μ: the
+/// knot's multiplicity in the curve). Each span's Bézier vectors
+/// `piece(b)` are in the span's local parameter s = (t − a)/h; a product of
+/// r derivatives picks up hʳ, so they are divided by `h^power` (`MATH.md`
+/// §4: the span-length factor) before joining.
+pub(crate) fn join_spans_raw<C: CurveForm>(
+    curve: &C,
     degree: usize,
     multiplicity: impl Fn(usize) -> usize,
     power: i32,
     piece: impl Fn(&[DVec4]) -> Vec<DVec4>,
-) -> Result<JoinedSpans, crate::Error> {
-    use crate::{KnotVector, RationalCurve};
+) -> Result<JoinedSpans, Error> {
     let (a, b) = curve.domain();
     let mut knots = vec![a; degree + 1];
-    for (value, mu) in curve.knots().distinct() {
+    for (value, mu) in curve.knot_vector().distinct() {
         if value > a && value < b {
             knots.extend(std::iter::repeat_n(value, multiplicity(mu)));
         }
@@ -149,10 +151,14 @@ pub(crate) fn join_spans_raw(
     curve.visit_bezier_pieces(&mut |lo, hi, bezier| {
         let scale = (hi - lo).powi(power);
         let scaled: Vec<DVec4> = bezier.iter().map(|v| *v / common).collect();
-        let vectors: Vec<DVec4> = piece(&scaled).into_iter().map(|v| v / scale).collect();
-        pieces.push((lo, hi, vectors));
+        let vectors = piece(&scaled).into_iter().map(|v| v / scale).collect();
+        pieces.push(Piece {
+            a: lo,
+            b: hi,
+            vectors,
+        });
     });
-    let raw: Vec<&[DVec4]> = pieces.iter().map(|(_, _, v)| v.as_slice()).collect();
+    let raw: Vec<&[DVec4]> = pieces.iter().map(|p| p.vectors.as_slice()).collect();
     let control = crate::curve::assemble_pieces(&knots, &raw)?;
     Ok(JoinedSpans {
         knots,
@@ -161,15 +167,72 @@ pub(crate) fn join_spans_raw(
     })
 }
 
-/// [`join_spans_raw`] validated as a B-spline point curve.
-pub(crate) fn join_spans(
-    curve: &crate::DualBSpline,
+/// [`join_spans_raw`] validated as a curve of the same form over the dual
+/// kind, with positive weights preferred.
+pub(crate) fn join_spans<C: CurveForm>(
+    curve: &C,
     degree: usize,
     multiplicity: impl Fn(usize) -> usize,
     power: i32,
     piece: impl Fn(&[DVec4]) -> Vec<DVec4>,
-) -> Result<crate::BSplineCurve, crate::Error> {
+) -> Result<C::With<Dual<C>>, Error> {
     let mut joined = join_spans_raw(curve, degree, multiplicity, power, piece)?;
     prefer_positive_weights(&mut joined.control);
-    crate::BSplineCurve::try_new(joined.knots, joined.control)
+    C::assemble(joined.knots, joined.control)
+}
+
+/// The kind dual to a curve's elements.
+pub(crate) type Dual<C> = <<C as RationalCurve>::Element as Element>::Dual;
+
+/// Errors with the first interior knot of multiplicity ≥ m: the tangent
+/// element C ∧ C′ jumps there (for a curve of planes: the generator).
+pub(crate) fn check_generator_jumps<C: CurveForm>(curve: &C) -> Result<(), Error> {
+    let m = curve.degree();
+    let (a, b) = curve.domain();
+    match curve
+        .knot_vector()
+        .distinct()
+        .into_iter()
+        .find(|&(value, mu)| value > a && value < b && mu >= m)
+    {
+        Some((knot, _)) => Err(Error::GeneratorJump { knot }),
+        None => Ok(()),
+    }
+}
+
+/// The curve of the dual kind C(t) ∧ C′(t) ∧ γ (eq. 9–11): for a curve of
+/// planes the section with the plane γ, for a curve of points the cone of
+/// planes from the point γ. Degree 2m − 2, knots of multiplicity m − 1 + μ.
+pub(crate) fn tangent_wedge<C: CurveForm>(
+    curve: &C,
+    gamma: C::Element,
+) -> Result<C::With<Dual<C>>, Error> {
+    let m = curve.degree();
+    check_product_degree(m, 2, 2)?;
+    check_generator_jumps(curve)?;
+    let g = gamma.vector();
+    join_spans(curve, 2 * m - 2, |mu| m - 1 + mu, 1, |b| {
+        section_vectors(b, g)
+    })
+}
+
+/// The curve of the dual kind C(t) ∧ C′(t) ∧ C″(t) (up to a factor): for a
+/// curve of planes the line of regression, for a curve of points its
+/// osculating planes (the dual curve of its tangent developable). Degree
+/// 3m − 6, knots of multiplicity 2m − 4 + μ (interior knots of
+/// multiplicity ≤ m − 2 only).
+pub(crate) fn osculating_wedge<C: CurveForm>(curve: &C) -> Result<C::With<Dual<C>>, Error> {
+    let m = curve.degree();
+    check_product_degree(m, 3, 6)?;
+    let (a, b) = curve.domain();
+    for (value, mu) in curve.knot_vector().distinct() {
+        if value > a && value < b && mu >= m - 1 {
+            return Err(Error::KnotMultiplicity {
+                value,
+                max: m - 2,
+                found: mu,
+            });
+        }
+    }
+    join_spans(curve, 3 * m - 6, |mu| 2 * m - 4 + mu, 3, regression_vectors)
 }

@@ -12,18 +12,36 @@ pub(crate) mod sealed {
 
     /// Seals [`Element`](super::Element) and lets the crate wrap vectors
     /// it knows to be valid without re-checking them.
-    pub trait Sealed {
+    pub trait Sealed: Sized {
+        /// What a curve of this kind lacks where its tangent (the line of
+        /// two consecutive elements) is undefined.
+        const TANGENT: crate::Undefined;
+        /// What it lacks where its osculant (the dual element of three
+        /// consecutive elements) is undefined.
+        const OSCULANT: crate::Undefined;
         /// Wraps a vector known to be finite and non-zero.
         fn wrap(v: DVec4) -> Self;
+        /// The line of two elements: their join (points) or meet (planes).
+        fn line_of(a: Self, b: Self) -> Option<crate::Line>;
     }
     impl Sealed for super::Point {
+        const TANGENT: crate::Undefined = crate::Undefined::TangentLine;
+        const OSCULANT: crate::Undefined = crate::Undefined::OsculatingPlane;
         fn wrap(v: DVec4) -> Self {
             super::Point(v)
         }
+        fn line_of(a: Self, b: Self) -> Option<crate::Line> {
+            crate::Line::from_points(a, b)
+        }
     }
     impl Sealed for super::Plane {
+        const TANGENT: crate::Undefined = crate::Undefined::Generator;
+        const OSCULANT: crate::Undefined = crate::Undefined::RegressionPoint;
         fn wrap(v: DVec4) -> Self {
             super::Plane(v)
+        }
+        fn line_of(a: Self, b: Self) -> Option<crate::Line> {
+            crate::Line::from_planes(a, b)
         }
     }
 }

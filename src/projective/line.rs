@@ -55,8 +55,9 @@ impl TryFrom<LineCoordinates> for Line {
     type Error = crate::Error;
     fn try_from(c: LineCoordinates) -> Result<Line, crate::Error> {
         Line::from_plucker(c.direction, c.moment).ok_or(crate::Error::Degenerate {
-            what: "line (zero, non-finite or off the Klein quadric)",
+            what: crate::Undefined::Line,
             t: 0.0,
+            u: None,
         })
     }
 }

@@ -12,6 +12,7 @@ mod tolerance;
 mod wedge;
 
 pub use element::Element;
+pub(crate) use element::sealed::Sealed;
 pub use line::Line;
 pub use plane::Plane;
 pub use point::Point;

@@ -92,7 +92,9 @@ impl Plane {
     /// ```
     pub fn from_point_normal(point: DVec3, normal: DVec3) -> Result<Plane, Error> {
         if normal == DVec3::ZERO {
-            return Err(Error::ZeroVector { index: 0 });
+            return Err(Error::ZeroVector {
+                at: crate::Index::Element(0),
+            });
         }
         Plane::try_from_homogeneous(normal.extend(-normal.dot(point)))
     }

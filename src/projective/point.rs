@@ -56,10 +56,10 @@ impl Point {
     /// not finite.
     ///
     /// ```
-    /// use developable::{Error, Point};
+    /// use developable::{Error, Index, Point};
     /// use glam::DVec4;
     /// assert!(Point::try_from_homogeneous(DVec4::new(0.0, 0.0, 1.0, 0.0)).unwrap().is_at_infinity());
-    /// assert_eq!(Point::try_from_homogeneous(DVec4::ZERO), Err(Error::ZeroVector { index: 0 }));
+    /// assert_eq!(Point::try_from_homogeneous(DVec4::ZERO), Err(Error::ZeroVector { at: Index::Element(0) }));
     /// ```
     pub fn try_from_homogeneous(v: DVec4) -> Result<Point, Error> {
         check_homogeneous(v, 0)?;

@@ -160,7 +160,9 @@ impl Projectivity {
     /// ```
     pub fn rotation(axis: DVec3, angle: f64) -> Result<Projectivity, Error> {
         crate::error::check_finite(axis.extend(angle), 0)?;
-        let axis = axis.try_normalize().ok_or(Error::ZeroVector { index: 0 })?;
+        let axis = axis.try_normalize().ok_or(Error::ZeroVector {
+                at: crate::Index::Element(0),
+            })?;
         Projectivity::try_new(DMat4::from_axis_angle(axis, angle))
     }
 

@@ -2,6 +2,7 @@
 //! rational surface (classical differential geometry; `MATH.md` §4:
 //! a developable has K = 0 away from its line of regression).
 
+use crate::error::Undefined;
 use glam::DVec3;
 
 use super::{CartesianPartials, RationalSurface};
@@ -189,10 +190,10 @@ impl CartesianPartials {
 
 /// The error for a singular point of the surface.
 fn singular(t: f64, u: f64) -> Error {
-    Error::SurfaceDegenerate {
-        what: "tangent plane (S_t × S_u vanishes)",
+    Error::Degenerate {
+        what: Undefined::TangentPlane,
         t,
-        u,
+        u: Some(u),
     }
 }
 
@@ -200,7 +201,7 @@ impl RationalSurface {
     /// The unit normal `(S_t × S_u)/‖S_t × S_u‖` at (t, u) (see
     /// [`CartesianPartials::normal`]). Errors outside the domain, at
     /// infinity, and at a singular point (`‖S_t × S_u‖ ≤ τ·‖S_t‖·‖S_u‖`,
-    /// τ = [`DEPENDENCE_TOLERANCE`]; [`Error::SurfaceDegenerate`]).
+    /// τ = [`DEPENDENCE_TOLERANCE`]; [`Error::Degenerate`]).
     ///
     /// ```
     /// use developable::{Error, RationalSurface};
@@ -215,7 +216,7 @@ impl RationalSurface {
     /// // A cone patch has a singular apex.
     /// let apex = RationalSurface::from_bezier_net(vec![vec![DVec4::W, DVec4::new(1.0, 0.0, 1.0, 1.0)],
     ///     vec![DVec4::W, DVec4::new(0.0, 1.0, 1.0, 1.0)]]).unwrap();
-    /// assert!(matches!(apex.normal(0.5, 0.0), Err(Error::SurfaceDegenerate { .. })));
+    /// assert!(matches!(apex.normal(0.5, 0.0), Err(Error::Degenerate { .. })));
     /// ```
     pub fn normal(&self, t: f64, u: f64) -> Result<DVec3, Error> {
         let (_, s_t, s_u) = self.first_partials(t, u)?;
@@ -338,7 +339,7 @@ mod tests {
         for u in [0.0, 0.3, 1.0] {
             assert!(matches!(
                 s.normal(1.0, u),
-                Err(Error::SurfaceDegenerate { .. })
+                Err(Error::Degenerate { .. })
             ));
             assert!(s.gaussian_curvature(1.0, u).is_err());
             assert!(s.mean_curvature(1.0, u).is_err());

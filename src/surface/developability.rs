@@ -3,6 +3,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
+use crate::error::Undefined;
 use std::f64::consts::PI;
 
 use glam::{DMat4, DVec4};
@@ -100,8 +101,9 @@ fn defect_at(a: &RationalBSpline<Point>, b: &RationalBSpline<Point>, t: f64) -> 
         }
         if !m.is_finite() {
             return Err(Error::Degenerate {
-                what: "finite homogeneous derivative",
+                what: Undefined::FiniteDerivative,
                 t,
+                u: None,
             });
         }
         let v = v / m;
@@ -143,7 +145,7 @@ impl RationalSurface {
         }
         let mut worst = 0.0_f64;
         for j in 1..self.knots_u.control_count() {
-            let defect = developability_defect(&self.row_curve(j - 1)?, &self.row_curve(j)?)?;
+            let defect = developability_defect(&self.column_curve(j - 1)?, &self.column_curve(j)?)?;
             worst = worst.max(defect);
         }
         Ok(worst)
@@ -152,6 +154,7 @@ impl RationalSurface {
 
 #[cfg(test)]
 mod tests {
+    use crate::PlaneCurve;
     use super::super::fixtures;
     use super::*;
     use crate::KnotVector;
@@ -265,7 +268,7 @@ mod tests {
     #[test]
     fn the_figure_is_scale_free_and_domains_must_match() {
         let s = fixtures::saddle((0.0, 1.0), (0.0, 1.0));
-        let (a, b) = (s.row_curve(0).unwrap(), s.row_curve(1).unwrap());
+        let (a, b) = (s.column_curve(0).unwrap(), s.column_curve(1).unwrap());
         let scale = |c: &RationalBSpline<Point>, f: f64| {
             RationalBSpline::<Point>::try_new(
                 c.knots().clone(),

@@ -17,10 +17,10 @@ impl RationalSurface {
             });
         }
         for &t in ts {
-            span_of(&self.knots_t, "t", t)?;
+            span_of(&self.knots_t, crate::Parameter::T, t)?;
         }
         for &u in us {
-            span_of(&self.knots_u, "u", u)?;
+            span_of(&self.knots_u, crate::Parameter::U, u)?;
         }
         Ok(())
     }
@@ -165,15 +165,16 @@ mod tests {
         );
         assert!(matches!(
             s.grid_into(&[0.0, 1.0], &[0.0, 1.5], &mut out),
-            Err(Error::SurfaceParameterOutOfDomain {
-                parameter: "u",
+            Err(Error::ParameterOutOfDomain {
+                parameter: crate::Parameter::U,
                 value: 1.5,
                 ..
             })
         ));
         assert!(matches!(
             s.grid_pointwise_into(&[f64::NAN, 1.0], &[0.0, 0.5], &mut out),
-            Err(Error::SurfaceParameterOutOfDomain { parameter: "t", .. })
+            Err(Error::ParameterOutOfDomain {
+                parameter: crate::Parameter::T, .. })
         ));
         assert_eq!(out, [DVec4::ONE; 4]);
         // Empty grids are fine; an empty u-list with t's needs no output.

@@ -96,7 +96,7 @@ impl RationalSurface {
     /// (`MATH.md` §4) — and the mesh follows the rulings. 2·nt·nu triangles.
     /// Errors for nt = 0 or nu = 0 ([`Error::Count`]), for a grid beyond
     /// `u32` indices or memory ([`Error::MeshTooLarge`]), and when a sample
-    /// lies at infinity ([`Error::SurfaceDegenerate`]).
+    /// lies at infinity ([`Error::Degenerate`]).
     ///
     /// ```
     /// use developable::RationalSurface;
@@ -113,13 +113,13 @@ impl RationalSurface {
     /// ```
     pub fn tessellate(&self, nt: usize, nu: usize) -> Result<Mesh, Error> {
         for (n, what) in [
-            (nt, "tessellation intervals in t (at least 1)"),
-            (nu, "tessellation intervals in u (at least 1)"),
+            (nt, crate::Counted::IntervalsT),
+            (nu, crate::Counted::IntervalsU),
         ] {
             if n == 0 {
-                return Err(Error::Count {
+                return Err(Error::TooFew {
                     what,
-                    expected: 1,
+                    min: 1,
                     found: 0,
                 });
             }
@@ -254,11 +254,11 @@ mod tests {
         let s = fixtures::cylinder(1.0, 1.0);
         assert!(matches!(
             s.tessellate(0, 3),
-            Err(Error::Count { found: 0, .. })
+            Err(Error::TooFew { found: 0, .. })
         ));
         assert!(matches!(
             s.tessellate(3, 0),
-            Err(Error::Count { found: 0, .. })
+            Err(Error::TooFew { found: 0, .. })
         ));
         assert_eq!(
             s.tessellate(usize::MAX, 1).unwrap_err(),
@@ -279,8 +279,8 @@ mod tests {
         let far = fixtures::through_infinity();
         assert!(matches!(
             far.tessellate(2, 2),
-            Err(Error::SurfaceDegenerate {
-                what: "finite point",
+            Err(Error::Degenerate {
+                what: crate::Undefined::FinitePoint,
                 ..
             })
         ));

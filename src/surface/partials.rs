@@ -1,5 +1,6 @@
 //! Homogeneous and Cartesian partial derivatives of a rational surface.
 
+use crate::error::Undefined;
 use glam::{DVec3, DVec4};
 
 use super::{RationalSurface, with_zeroed};
@@ -216,7 +217,7 @@ impl RationalSurface {
     /// [`CartesianPartials`] (quotient rule in the type's docs, applied to
     /// [`RationalSurface::homogeneous_partials_into`] of order 2). Errors
     /// outside the domain and at a point at infinity or a base point
-    /// ([`Error::SurfaceDegenerate`]; |w| ≤ τ·‖X‖,
+    /// ([`Error::Degenerate`]; |w| ≤ τ·‖X‖,
     /// τ = [`DEPENDENCE_TOLERANCE`]).
     ///
     /// ```
@@ -234,10 +235,10 @@ impl RationalSurface {
     pub fn cartesian_partials(&self, t: f64, u: f64) -> Result<CartesianPartials, Error> {
         let mut h = [DVec4::ZERO; 6];
         self.homogeneous_partials_into(t, u, 2, &mut h)?;
-        CartesianPartials::from_homogeneous(&h).ok_or(Error::SurfaceDegenerate {
-            what: "finite point",
+        CartesianPartials::from_homogeneous(&h).ok_or(Error::Degenerate {
+            what: Undefined::FinitePoint,
             t,
-            u,
+            u: Some(u),
         })
     }
 
@@ -246,10 +247,10 @@ impl RationalSurface {
     pub(super) fn first_partials(&self, t: f64, u: f64) -> Result<(DVec3, DVec3, DVec3), Error> {
         let mut h = [DVec4::ZERO; 3];
         self.homogeneous_partials_into(t, u, 1, &mut h)?;
-        first_order(h[0], h[1], h[2]).ok_or(Error::SurfaceDegenerate {
-            what: "finite point",
+        first_order(h[0], h[1], h[2]).ok_or(Error::Degenerate {
+            what: Undefined::FinitePoint,
             t,
-            u,
+            u: Some(u),
         })
     }
 }
@@ -388,7 +389,8 @@ mod tests {
         assert!(s.homogeneous_partials_into(0.4, 0.3, 0, &mut []).is_err());
         assert!(matches!(
             s.homogeneous_partials_into(0.4, 1.0 + 1e-12, 1, &mut d),
-            Err(Error::SurfaceParameterOutOfDomain { parameter: "u", .. })
+            Err(Error::ParameterOutOfDomain {
+                parameter: crate::Parameter::U, .. })
         ));
         // High degrees take the large scratch table without trouble.
         let big = RationalSurface::from_bezier_net(vec![
@@ -425,8 +427,8 @@ mod tests {
         let s = fixtures::through_infinity();
         assert!(matches!(
             s.cartesian_partials(0.5, 0.5),
-            Err(Error::SurfaceDegenerate {
-                what: "finite point",
+            Err(Error::Degenerate {
+                what: crate::Undefined::FinitePoint,
                 ..
             })
         ));

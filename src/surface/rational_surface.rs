@@ -1,6 +1,7 @@
 //! The rational tensor-product B-spline surface: control net, knot vectors,
 //! evaluation of the homogeneous point.
 
+use crate::error::{Counted, Undefined};
 use glam::{DVec3, DVec4};
 
 use super::with_zeroed;
@@ -94,12 +95,12 @@ impl RationalSurface {
     /// the homogeneous control point `P_ij` with t-index i and u-index j.
     /// Errors ([`Error::Count`]) unless there are as many rows as `knots_t`
     /// has control points and every row has as many points as `knots_u` has;
-    /// errors naming (i, j) for a non-finite
-    /// ([`Error::ControlPointNonFinite`]) or zero
-    /// ([`Error::ControlPointZero`]) vector.
+    /// errors naming (i, j) ([`Index::Net`](crate::Index::Net)) for a
+    /// non-finite ([`Error::NonFinite`]) or zero ([`Error::ZeroVector`])
+    /// vector.
     ///
     /// ```
-    /// use developable::{Error, KnotVector, RationalSurface};
+    /// use developable::{Error, Index, KnotVector, RationalSurface};
     /// use glam::DVec4;
     /// let (kt, ku) = (KnotVector::clamped_uniform(2, 4).unwrap(), KnotVector::bezier(1).unwrap());
     /// let rows: Vec<Vec<DVec4>> = (0..4).map(|i| vec![DVec4::new(i as f64, 0.0, 0.0, 1.0),
@@ -109,7 +110,7 @@ impl RationalSurface {
     /// assert_eq!(s.point(0.37, 0.5).unwrap().z, 0.0);
     /// let mut bad = rows;
     /// bad[2][1] = DVec4::ZERO;
-    /// assert_eq!(RationalSurface::try_new(kt, ku, bad).unwrap_err(), Error::ControlPointZero { i: 2, j: 1 });
+    /// assert_eq!(RationalSurface::try_new(kt, ku, bad).unwrap_err(), Error::ZeroVector { at: Index::Net { i: 2, j: 1 } });
     /// ```
     pub fn try_new(
         knots_t: KnotVector,
@@ -119,14 +120,14 @@ impl RationalSurface {
         let (nt, nu) = (knots_t.control_count(), knots_u.control_count());
         if rows.len() != nt {
             return Err(Error::Count {
-                what: "rows of control points (t-direction)",
+                what: Counted::NetRows,
                 expected: nt,
                 found: rows.len(),
             });
         }
         if let Some(row) = rows.iter().find(|row| row.len() != nu) {
             return Err(Error::Count {
-                what: "control points per row (u-direction)",
+                what: Counted::NetColumns,
                 expected: nu,
                 found: row.len(),
             });
@@ -134,10 +135,15 @@ impl RationalSurface {
         for (i, row) in rows.iter().enumerate() {
             for (j, v) in row.iter().enumerate() {
                 if let Some(&value) = v.to_array().iter().find(|c| !c.is_finite()) {
-                    return Err(Error::ControlPointNonFinite { i, j, value });
+                    return Err(Error::NonFinite {
+                        at: crate::Index::Net { i, j },
+                        value,
+                    });
                 }
                 if *v == DVec4::ZERO {
-                    return Err(Error::ControlPointZero { i, j });
+                    return Err(Error::ZeroVector {
+                        at: crate::Index::Net { i, j },
+                    });
                 }
             }
         }
@@ -169,15 +175,15 @@ impl RationalSurface {
     /// assert_eq!(s.point(0.5, 0.5).unwrap(), DVec3::new(0.5, 0.5, 0.25)); // z = xy
     /// ```
     pub fn from_bezier_net(rows: Vec<Vec<DVec4>>) -> Result<Self, Error> {
-        let p = rows.len().checked_sub(1).ok_or(Error::Count {
-            what: "rows of control points (at least 2)",
-            expected: 2,
+        let p = rows.len().checked_sub(1).ok_or(Error::TooFew {
+            what: crate::Counted::NetRows,
+            min: 2,
             found: 0,
         })?;
         let first = rows.first().map_or(0, Vec::len);
-        let q = first.checked_sub(1).ok_or(Error::Count {
-            what: "control points per row (at least 2)",
-            expected: 2,
+        let q = first.checked_sub(1).ok_or(Error::TooFew {
+            what: crate::Counted::NetColumns,
+            min: 2,
             found: 0,
         })?;
         Self::try_new(KnotVector::bezier(p)?, KnotVector::bezier(q)?, rows)
@@ -360,15 +366,15 @@ impl RationalSurface {
     /// let col = |x: f64, y: f64, c: f64| vec![DVec4::new(c * x, c * y, 0.0, c), DVec4::new(c * x, c * y, 3.0 * c, c)];
     /// let s = RationalSurface::from_bezier_net(vec![col(2.0, 0.0, 1.0), col(2.0, 2.0, w), col(0.0, 2.0, 1.0)]).unwrap();
     /// // The top boundary of the quarter cylinder is a circle of radius 2: curvature 1/2.
-    /// let top = s.row_curve(1).unwrap();
+    /// let top = s.column_curve(1).unwrap();
     /// assert!((top.curvature(0.4).unwrap() - 0.5).abs() < 1e-13);
     /// assert!((top.point(0.4).unwrap() - s.point(0.4, 1.0).unwrap()).length() < 1e-14);
     /// ```
-    pub fn row_curve(&self, j: usize) -> Result<RationalBSpline<Point>, Error> {
-        let column = self.column(j).ok_or(Error::Count {
-            what: "u-index bound (control columns)",
-            expected: self.knots_u.control_count(),
-            found: j,
+    pub fn column_curve(&self, j: usize) -> Result<RationalBSpline<Point>, Error> {
+        let column = self.column(j).ok_or(Error::IndexOutOfRange {
+            what: crate::Counted::NetColumns,
+            index: j,
+            count: self.knots_u.control_count(),
         })?;
         RationalBSpline::try_new(self.knots_t.clone(), column.to_vec())
     }
@@ -395,7 +401,7 @@ impl RationalSurface {
 
     /// The Cartesian point S(t, u) = (X₁, X₂, X₃)/X₄. Errors outside the
     /// domain and at a point at infinity or a base point
-    /// ([`Error::SurfaceDegenerate`] when |w| ≤ τ·‖X‖,
+    /// ([`Error::Degenerate`] when |w| ≤ τ·‖X‖,
     /// τ = [`DEPENDENCE_TOLERANCE`]).
     ///
     /// ```
@@ -404,16 +410,16 @@ impl RationalSurface {
     /// // The weight changes sign along u: the patch passes through infinity at u = 1/2.
     /// let s = RationalSurface::from_bezier_net(vec![vec![DVec4::W, -DVec4::new(0.0, 1.0, 0.0, 1.0)],
     ///     vec![DVec4::new(1.0, 0.0, 0.0, 1.0), -DVec4::new(1.0, 1.0, 0.0, 1.0)]]).unwrap();
-    /// assert!(matches!(s.point(0.3, 0.5), Err(Error::SurfaceDegenerate { .. })));
+    /// assert!(matches!(s.point(0.3, 0.5), Err(Error::Degenerate { .. })));
     /// // S = (t, −u/(1 − 2u), 0): for u < 1/2 it runs away from the row y = 1, to y → −∞.
     /// assert_eq!(s.point(0.3, 0.25).unwrap().y, -0.5);
     /// ```
     pub fn point(&self, t: f64, u: f64) -> Result<DVec3, Error> {
         let x = self.eval_homogeneous(t, u)?;
-        let at_infinity = Error::SurfaceDegenerate {
-            what: "finite point",
+        let at_infinity = Error::Degenerate {
+            what: Undefined::FinitePoint,
             t,
-            u,
+            u: Some(u),
         };
         if !(x.w.abs() > DEPENDENCE_TOLERANCE * x.length()) {
             return Err(at_infinity);
@@ -430,8 +436,8 @@ impl RationalSurface {
     /// domain.
     pub(super) fn spans(&self, t: f64, u: f64) -> Result<(usize, usize), Error> {
         Ok((
-            span_of(&self.knots_t, "t", t)?,
-            span_of(&self.knots_u, "u", u)?,
+            span_of(&self.knots_t, crate::Parameter::T, t)?,
+            span_of(&self.knots_u, crate::Parameter::U, u)?,
         ))
     }
 
@@ -483,15 +489,15 @@ impl RationalSurface {
     }
 }
 
-/// The span of a surface parameter, or [`Error::SurfaceParameterOutOfDomain`].
+/// The span of a surface parameter, or [`Error::ParameterOutOfDomain`].
 pub(super) fn span_of(
     knots: &KnotVector,
-    parameter: &'static str,
+    parameter: crate::Parameter,
     value: f64,
 ) -> Result<usize, Error> {
     knots.span(value).map_err(|_| {
         let (start, end) = knots.domain();
-        Error::SurfaceParameterOutOfDomain {
+        Error::ParameterOutOfDomain {
             parameter,
             value,
             start,
@@ -535,7 +541,7 @@ mod tests {
         assert_eq!(
             RationalSurface::try_new(kt.clone(), ku.clone(), good[..3].to_vec()).unwrap_err(),
             Error::Count {
-                what: "rows of control points (t-direction)",
+                what: Counted::NetRows,
                 expected: 4,
                 found: 3
             }
@@ -545,7 +551,7 @@ mod tests {
         assert_eq!(
             RationalSurface::try_new(kt.clone(), ku.clone(), ragged).unwrap_err(),
             Error::Count {
-                what: "control points per row (u-direction)",
+                what: Counted::NetColumns,
                 expected: 2,
                 found: 3
             }
@@ -554,26 +560,28 @@ mod tests {
         nan[3][0].y = f64::NAN;
         assert!(matches!(
             RationalSurface::try_new(kt.clone(), ku.clone(), nan),
-            Err(Error::ControlPointNonFinite { i: 3, j: 0, value }) if value.is_nan()
+            Err(Error::NonFinite {
+                at: crate::Index::Net { i: 3, j: 0 },
+                value
+            }) if value.is_nan()
         ));
         let mut inf = good.clone();
         inf[0][1].w = f64::INFINITY;
         assert_eq!(
             RationalSurface::try_new(kt.clone(), ku.clone(), inf).unwrap_err(),
-            Error::ControlPointNonFinite {
-                i: 0,
-                j: 1,
+            Error::NonFinite {
+                at: crate::Index::Net { i: 0, j: 1 },
                 value: f64::INFINITY
             }
         );
         // Bézier nets: empty, one row, empty rows, too high a degree.
         assert!(matches!(
             RationalSurface::from_bezier_net(vec![]),
-            Err(Error::Count { .. })
+            Err(Error::TooFew { .. })
         ));
         assert!(matches!(
             RationalSurface::from_bezier_net(vec![vec![]; 3]),
-            Err(Error::Count { .. })
+            Err(Error::TooFew { .. })
         ));
         assert!(matches!(
             RationalSurface::from_bezier_net(vec![vec![DVec4::W; 2]]),
@@ -592,18 +600,21 @@ mod tests {
         let s = fixtures::general();
         let (nt, nu) = s.control_counts();
         for j in 0..nu {
-            let c = s.row_curve(j).unwrap();
+            let c = s.column_curve(j).unwrap();
             assert_eq!(
                 crate::RationalCurve::control_vectors(&c),
                 s.column(j).unwrap()
             );
             assert_eq!(crate::RationalCurve::control_vectors(&c).len(), nt);
         }
-        assert!(matches!(s.row_curve(nu), Err(Error::Count { .. })));
+        assert!(matches!(
+            s.column_curve(nu),
+            Err(Error::IndexOutOfRange { .. })
+        ));
         // The general fixture's u-knots are unclamped, so no column is a
         // boundary; for the clamped cylinder column 0 is the boundary u = 0.
         let c = fixtures::cylinder(2.0, 3.0);
-        let bottom = c.row_curve(0).unwrap();
+        let bottom = c.column_curve(0).unwrap();
         for k in 0..=10 {
             let t = k as f64 / 10.0;
             let a = crate::RationalCurve::eval_homogeneous(&bottom, t).unwrap();
@@ -617,8 +628,8 @@ mod tests {
         let s = fixtures::cylinder(1.0, 1.0);
         assert_eq!(
             s.eval_homogeneous(1.5, 0.5).unwrap_err(),
-            Error::SurfaceParameterOutOfDomain {
-                parameter: "t",
+            Error::ParameterOutOfDomain {
+                parameter: crate::Parameter::T,
                 value: 1.5,
                 start: 0.0,
                 end: 1.0
@@ -626,26 +637,32 @@ mod tests {
         );
         assert!(matches!(
             s.point(0.5, f64::NAN),
-            Err(Error::SurfaceParameterOutOfDomain { parameter: "u", .. })
+            Err(Error::ParameterOutOfDomain {
+                parameter: crate::Parameter::U,
+                ..
+            })
         ));
         assert!(matches!(
             s.point(f64::NEG_INFINITY, 0.0),
-            Err(Error::SurfaceParameterOutOfDomain { parameter: "t", .. })
+            Err(Error::ParameterOutOfDomain {
+                parameter: crate::Parameter::T,
+                ..
+            })
         ));
         let far = fixtures::through_infinity();
         assert_eq!(
             far.point(0.25, 0.5).unwrap_err(),
-            Error::SurfaceDegenerate {
-                what: "finite point",
+            Error::Degenerate {
+                what: Undefined::FinitePoint,
                 t: 0.25,
-                u: 0.5
+                u: Some(0.5),
             }
         );
     }
 
     #[test]
     fn unclamped_general_surface_matches_the_basis_functions() {
-        // X(t, u) = Σ Nᵢ(t)·Nⱼ(u)·Pᵢⱼ from KnotVector::basis_function,
+        // X(t), u) = Σ Nᵢ(t)·Nⱼ(u)·Pᵢⱼ from KnotVector::basis_function,
         // independent of the de Boor path; rounding only (1e-14 relative).
         let s = fixtures::general();
         let (nt, nu) = s.control_counts();

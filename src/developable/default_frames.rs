@@ -3,6 +3,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
+use crate::error::Counted;
 use glam::DVec4;
 
 use crate::{DualBSpline, DualBezier, Error, KnotVector, Plane, Point};
@@ -20,9 +21,8 @@ use crate::{DualBSpline, DualBezier, Error, KnotVector, Plane, Point};
 pub enum FrameChoice {
     /// Fᵢ = V̂ᵢ + V̂ᵢ₊₁ for every leg, with the planes oriented as given.
     Sum,
-    /// Fᵢ = V̂ᵢ + V̂ᵢ₊₁ where `signs[i]` is `true`, V̂ᵢ − V̂ᵢ₊₁ where
-    /// `false` (one sign per leg).
-    Signs(Vec<bool>),
+    /// The bisector given for each leg (one per leg).
+    PerLeg(Vec<Bisector>),
     /// The choice the convexity criterion of §4 asks for: orient every
     /// control plane so that the point `inside` (on the concave side of
     /// the surface, inside the polyhedron Π bounded by the control
@@ -34,6 +34,21 @@ pub enum FrameChoice {
         /// A point inside the polyhedron of the control planes.
         inside: Point,
     },
+}
+
+/// One of the two bisector planes of a leg, for [`FrameChoice::PerLeg`].
+///
+/// ```
+/// use developable::{Bisector, FrameChoice, Plane, default_frame_planes};
+/// let f = default_frame_planes(&[Plane::XY, Plane::YZ], &FrameChoice::PerLeg(vec![Bisector::Difference])).unwrap();
+/// assert_eq!(f[0].homogeneous(), glam::DVec4::new(-1.0, 0.0, 1.0, 0.0)); // V̂₀ − V̂₁
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bisector {
+    /// Fᵢ = V̂ᵢ + V̂ᵢ₊₁.
+    Sum,
+    /// Fᵢ = V̂ᵢ − V̂ᵢ₊₁.
+    Difference,
 }
 
 /// The default frame planes of a sequence of control planes (§4: "planes
@@ -60,9 +75,9 @@ pub enum FrameChoice {
 /// ```
 pub fn default_frame_planes(planes: &[Plane], choice: &FrameChoice) -> Result<Vec<Plane>, Error> {
     if planes.len() < 2 {
-        return Err(Error::Count {
-            what: "control planes (at least 2)",
-            expected: 2,
+        return Err(Error::TooFew {
+            what: Counted::ControlElements,
+            min: 2,
             found: planes.len(),
         });
     }
@@ -70,28 +85,33 @@ pub fn default_frame_planes(planes: &[Plane], choice: &FrameChoice) -> Result<Ve
     let mut unit: Vec<DVec4> = Vec::with_capacity(planes.len());
     for (index, p) in planes.iter().enumerate() {
         let u = p.unit().ok_or(Error::DegenerateElement {
-            what: "a plane at infinity has no bisector",
+            what: crate::ElementDefect::PlaneAtInfinity,
             index,
         })?;
         unit.push(u.homogeneous());
     }
     let signs: Vec<f64> = match choice {
         FrameChoice::Sum => vec![1.0; legs],
-        FrameChoice::Signs(s) => {
+        FrameChoice::PerLeg(s) => {
             if s.len() != legs {
                 return Err(Error::Count {
-                    what: "frame signs (one per leg)",
+                    what: Counted::LegChoices,
                     expected: legs,
                     found: s.len(),
                 });
             }
-            s.iter().map(|&b| if b { 1.0 } else { -1.0 }).collect()
+            s.iter()
+                .map(|b| match b {
+                    Bisector::Sum => 1.0,
+                    Bisector::Difference => -1.0,
+                })
+                .collect()
         }
         FrameChoice::Convex { inside } => {
             for (index, (u, p)) in unit.iter_mut().zip(planes).enumerate() {
                 if p.contains(*inside) {
                     return Err(Error::DegenerateElement {
-                        what: "the inside point lies on this control plane",
+                        what: crate::ElementDefect::PointOnPlane,
                         index,
                     });
                 }
@@ -140,12 +160,12 @@ impl DualBSpline {
     /// planes (see [`default_frame_planes`]).
     ///
     /// ```
-    /// use developable::{DualBSpline, FrameChoice, KnotVector, Plane, RationalCurve};
+    /// use developable::{Bisector, DualBSpline, FrameChoice, KnotVector, Plane, RationalCurve};
     /// let pl = |a, b, c, d| Plane::from_equation(a, b, c, d).unwrap();
     /// let planes = [pl(1.0, 0.0, 1.0, -1.0), pl(0.0, 1.0, 1.0, -1.0), pl(-1.0, 0.0, 1.0, -1.0),
     ///     pl(0.0, -1.0, 1.0, -1.2)];
     /// let u = DualBSpline::with_default_frames(KnotVector::clamped_uniform(2, 4).unwrap(), &planes,
-    ///     &FrameChoice::Signs(vec![true, true, true])).unwrap();
+    ///     &FrameChoice::PerLeg(vec![Bisector::Sum; 3])).unwrap();
     /// assert_eq!(u.control_vectors().len(), 4);
     /// ```
     pub fn with_default_frames(
@@ -172,7 +192,7 @@ mod tests {
         let v = f.unit().unwrap().homogeneous();
         assert!((v.dot(inside.homogeneous()).abs() - 0.5).abs() < 1e-15);
         // The other choice is x = 0, through the inside point.
-        let g = default_frame_planes(&[a, b], &FrameChoice::Signs(vec![false])).unwrap()[0];
+        let g = default_frame_planes(&[a, b], &FrameChoice::PerLeg(vec![Bisector::Difference])).unwrap()[0];
         assert!(g.contains(inside));
     }
 
@@ -184,10 +204,10 @@ mod tests {
         ));
         assert!(matches!(
             default_frame_planes(&[Plane::XY], &FrameChoice::Sum),
-            Err(Error::Count { .. })
+            Err(Error::TooFew { min: 2, .. })
         ));
         assert!(matches!(
-            default_frame_planes(&[Plane::XY, Plane::YZ], &FrameChoice::Signs(vec![])),
+            default_frame_planes(&[Plane::XY, Plane::YZ], &FrameChoice::PerLeg(vec![])),
             Err(Error::Count { .. })
         ));
         let flipped = Plane::from_equation(0.0, 0.0, -1.0, 0.0).unwrap();

@@ -3,6 +3,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
+use crate::error::Counted;
 use glam::DVec4;
 
 use crate::projective::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE};
@@ -24,15 +25,15 @@ pub(crate) fn normalize_with_frames<E: Element>(
     frames: &[E],
 ) -> Result<Vec<DVec4>, Error> {
     if elements.len() < 2 {
-        return Err(Error::Count {
-            what: "control elements (at least 2)",
-            expected: 2,
+        return Err(Error::TooFew {
+            what: Counted::ControlElements,
+            min: 2,
             found: elements.len(),
         });
     }
     if frames.len() + 1 != elements.len() {
         return Err(Error::Count {
-            what: "frame elements (one per leg)",
+            what: Counted::FrameElements,
             expected: elements.len() - 1,
             found: frames.len(),
         });

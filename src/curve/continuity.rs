@@ -143,7 +143,7 @@ pub(crate) fn g1_continuation<C: RationalCurve + ?Sized>(
 ) -> Result<[C::Element; 2], Error> {
     if !(ratio > 0.0 && ratio.is_finite()) {
         return Err(Error::InvalidArgument {
-            what: "continuation ratio (must be positive and finite)",
+            what: crate::Argument::ContinuationRatio,
             value: ratio,
         });
     }

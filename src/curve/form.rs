@@ -1,0 +1,97 @@
+//! The two forms of a rational curve, Bézier and B-spline, as one
+//! interface: what the algorithms that build new curves from old ones
+//! (sections, lines of regression, cones, conversions) need to return a
+//! curve of the same form over the other kind of element.
+
+use glam::DVec4;
+
+use crate::{Element, Error, KnotVector, RationalBSpline, RationalBezier, RationalCurve};
+
+pub(crate) mod sealed {
+    /// Seals [`CurveForm`](super::CurveForm): Bézier and B-spline are the only forms.
+    pub trait Sealed {}
+    impl<E: crate::Element> Sealed for crate::RationalBezier<E> {}
+    impl<E: crate::Element> Sealed for crate::RationalBSpline<E> {}
+}
+
+/// A rational curve in Bézier form ([`RationalBezier`]) or B-spline form
+/// ([`RationalBSpline`]). A Bézier curve is the one-span B-spline over the
+/// knots [0^{m+1}, 1^{m+1}], so every algorithm that builds a curve from a
+/// curve is written once, span by span, and returns the same form:
+/// [`CurveForm::With`]`<F>` is `RationalBezier<F>` for a Bézier curve and
+/// `RationalBSpline<F>` for a B-spline. Sealed.
+///
+/// ```
+/// use developable::{CurveForm, DualBezier, KnotVector};
+/// use glam::DVec4;
+/// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+/// assert_eq!(u.knot_vector(), KnotVector::bezier(2).unwrap());
+/// ```
+pub trait CurveForm: RationalCurve + Clone + sealed::Sealed {
+    /// The same form with elements of kind `F`.
+    type With<F: Element>: CurveForm<Element = F>;
+
+    /// The knot vector: the curve's own for a B-spline, [0^{m+1}, 1^{m+1}]
+    /// for a Bézier curve of degree m.
+    ///
+    /// ```
+    /// use developable::{CurveForm, KnotVector, Plane, RationalBSpline};
+    /// let k = KnotVector::clamped_uniform(2, 4).unwrap();
+    /// let u = RationalBSpline::from_elements(k.clone(), &[Plane::XY, Plane::YZ, Plane::ZX, Plane::XY]).unwrap();
+    /// assert_eq!(u.knot_vector(), k);
+    /// ```
+    fn knot_vector(&self) -> KnotVector;
+
+    /// A curve of this form over `F` from a knot vector and raw control
+    /// vectors (validated). For the Bézier form the knot vector must be a
+    /// single clamped span over [0, 1]; it errors otherwise.
+    ///
+    /// ```
+    /// use developable::{BezierCurve, CurveForm, DualBezier, KnotVector, Point};
+    /// use glam::DVec4;
+    /// let c = DualBezier::assemble::<Point>(KnotVector::bezier(1).unwrap(), vec![DVec4::W, DVec4::X]).unwrap();
+    /// assert_eq!(c, BezierCurve::try_new(vec![DVec4::W, DVec4::X]).unwrap());
+    /// assert!(DualBezier::assemble::<Point>(KnotVector::clamped_uniform(1, 3).unwrap(),
+    ///     vec![DVec4::W; 3]).is_err());
+    /// ```
+    fn assemble<F: Element>(knots: KnotVector, control: Vec<DVec4>)
+    -> Result<Self::With<F>, Error>;
+}
+
+impl<E: Element> CurveForm for RationalBezier<E> {
+    type With<F: Element> = RationalBezier<F>;
+
+    fn knot_vector(&self) -> KnotVector {
+        KnotVector::bezier_of_valid_degree(self.degree())
+    }
+
+    fn assemble<F: Element>(
+        knots: KnotVector,
+        control: Vec<DVec4>,
+    ) -> Result<RationalBezier<F>, Error> {
+        let single = KnotVector::bezier(knots.degree())?;
+        if knots != single {
+            return Err(Error::Count {
+                what: crate::Counted::BezierPieces,
+                expected: 1,
+                found: knots.distinct().len().saturating_sub(1),
+            });
+        }
+        RationalBezier::try_new(control)
+    }
+}
+
+impl<E: Element> CurveForm for RationalBSpline<E> {
+    type With<F: Element> = RationalBSpline<F>;
+
+    fn knot_vector(&self) -> KnotVector {
+        self.knots().clone()
+    }
+
+    fn assemble<F: Element>(
+        knots: KnotVector,
+        control: Vec<DVec4>,
+    ) -> Result<RationalBSpline<F>, Error> {
+        RationalBSpline::try_new(knots, control)
+    }
+}
