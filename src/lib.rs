@@ -13,7 +13,9 @@
 //! over homogeneous vectors.
 //!
 //! * Projective primitives: [`Point`], [`Plane`], [`Line`] (Plücker
-//!   coordinates), the triple [`wedge`], [`Projectivity`].
+//!   coordinates), the triple [`wedge`] (and its scale-keeping multilinear
+//!   form [`wedge_homogeneous`]), [`Projectivity`]; the `approx` traits
+//!   compare them projectively (up to a factor and sign).
 //! * Rational curves over either kind: [`RationalBezier`],
 //!   [`RationalBSpline`] (with the aliases [`BezierCurve`], [`DualBezier`],
 //!   [`BSplineCurve`], [`DualBSpline`]), validated [`KnotVector`]s, the
@@ -21,7 +23,8 @@
 //!   [`PointCurve`] (curvature, torsion, tangent) and [`PlaneCurve`]
 //!   (tangent plane, generator, point of regression, classification,
 //!   convexity criterion).
-//! * Developables (§4): default frame planes ([`FrameChoice`]), the
+//! * Developables (§4): the signs of the control planes
+//!   ([`orient_planes`]), default frame planes ([`FrameChoice`]), the
 //!   [`DevelopableKind`] (pencil, cone, cylinder, tangent surface), the line
 //!   of regression, planar sections, the two-view helper
 //!   [`two_view_traces`], G¹ continuations and [`geometric_continuity`].
@@ -77,11 +80,11 @@ pub use curve::{
 };
 pub use developable::{
     CLASSIFICATION_TOLERANCE, Classification, Continuity, DevelopableKind, FrameChoice,
-    default_frame_planes, geometric_continuity, two_view_traces,
+    Orientation, default_frame_planes, geometric_continuity, orient_planes, two_view_traces,
 };
 pub use error::Error;
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
-    projective_distance, wedge,
+    projective_distance, wedge, wedge_homogeneous,
 };
 pub use surface::{CartesianPartials, Mesh, RationalSurface, developability_defect};

@@ -5,10 +5,10 @@
 //! [`DualBSpline`](crate::DualBSpline): the family of its tangent planes.
 //! The curve machinery gives tangent planes, generators, points of
 //! regression and osculating quadratic cones; this module adds what is
-//! specific to surfaces: default frame planes, the line of regression, the
-//! classification, planar sections, the two-view design helper, G¹ joins
-//! and contact checks, the convexity criterion and the conversion to the
-//! tensor-product point form.
+//! specific to surfaces: the orientation of control planes, default frame
+//! planes, the line of regression, the classification, planar sections,
+//! the two-view design helper, G¹ joins and contact checks, the convexity
+//! criterion and the conversion to the tensor-product point form.
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
@@ -17,6 +17,7 @@ mod continuity;
 mod conversion;
 mod convexity;
 mod frames;
+mod orient;
 mod products;
 mod regression;
 mod section;
@@ -29,4 +30,5 @@ pub(crate) use convexity::convexity_criterion;
 pub use classify::{CLASSIFICATION_TOLERANCE, Classification, DevelopableKind};
 pub use continuity::{Continuity, geometric_continuity};
 pub use frames::{FrameChoice, default_frame_planes};
+pub use orient::{Orientation, orient_planes};
 pub use section::two_view_traces;

@@ -31,6 +31,29 @@ use super::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE, Plane, Point, Projectivit
 /// let b = Line::from_points(p(1.0), p(-4.0)).unwrap();
 /// assert!(a.coincides(b));
 /// ```
+///
+/// # Equality
+///
+/// `==` compares the raw Plücker coordinates, which depend on how the line
+/// was built (the factor and sign of (d, m) change with the points or
+/// planes used). The `approx` traits ([`approx::relative_eq!`], …) compare
+/// the Plücker 6-vectors projectively, as for [`Point`]: normalized to unit
+/// length `(d, m)^ = ((d, m)/s)/‖(d, m)/s‖`, s the largest modulus, and
+/// equal up to one sign when every coordinate differs by at most ε (default
+/// `8·f64::EPSILON`). [`Line::coincides`] / [`Line::coincides_within`]
+/// test the sine of the angle between the 6-vectors against a geometric
+/// tolerance (1e-9 by default). Up to rounding, `coincides_within(t)` ⇒
+/// `abs_diff_eq(√2·t)` and `abs_diff_eq(ε)` ⇒ `coincides_within(√6·ε)`.
+///
+/// ```
+/// use approx::assert_relative_eq;
+/// use developable::{Line, Plane};
+/// let a = Line::from_planes(Plane::XY, Plane::ZX).unwrap();
+/// let b = Line::from_planes(Plane::ZX, Plane::XY).unwrap(); // (d, m) negated
+/// assert_ne!(a, b);
+/// assert_relative_eq!(a, b);
+/// assert!(a.coincides(b));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde",

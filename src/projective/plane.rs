@@ -23,6 +23,29 @@ use crate::error::check_homogeneous;
 /// let h = Plane::from_equation(0.0, 0.0, 1.0, -2.0).unwrap(); // z = 2
 /// assert!(h.contains(Point::from_cartesian(DVec3::new(5.0, -1.0, 2.0)).unwrap()));
 /// ```
+///
+/// # Equality
+///
+/// As for [`Point`]: `==` compares the raw vectors (so `Plane(2V) !=
+/// Plane(V)`, and `−V`, the same plane with the opposite normal, differs
+/// too); the `approx` traits ([`approx::relative_eq!`], …) compare the
+/// unit-normalized vectors `V̂ = (V/m)/‖V/m‖` up to one sign, ε being the
+/// largest absolute coordinate difference (default `8·f64::EPSILON`);
+/// [`coincides`](crate::Element::coincides) /
+/// [`coincides_within`](crate::Element::coincides_within) test the sine of
+/// the angle between the vectors ([`projective_distance`](crate::projective_distance))
+/// against a geometric tolerance (1e-9 by default). None of them sees the
+/// orientation; see [`orient_planes`](crate::orient_planes) for choosing it.
+///
+/// ```
+/// use approx::assert_relative_eq;
+/// use developable::{Element, Plane};
+/// let h = Plane::from_equation(0.0, 0.0, 1.0, -2.0).unwrap(); // z = 2
+/// let k = Plane::from_equation(0.0, 0.0, -3.0, 6.0).unwrap(); // z = 2, normal −z
+/// assert_ne!(h, k);
+/// assert_relative_eq!(h, k);
+/// assert!(h.coincides(k) && h.normal().dot(k.normal()) < 0.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde",

@@ -25,6 +25,48 @@ use crate::error::check_homogeneous;
 /// assert_eq!(p.homogeneous(), DVec4::new(2.0, 4.0, 6.0, 2.0));
 /// assert_eq!(p.to_cartesian(), Some(DVec3::new(1.0, 2.0, 3.0)));
 /// ```
+///
+/// # Equality
+///
+/// Three comparisons, from strict to geometric:
+///
+/// * `==` compares the raw homogeneous vectors, so `Point(2X) != Point(X)`
+///   although both are the same point.
+/// * The `approx` traits ([`approx::abs_diff_eq!`], [`approx::relative_eq!`],
+///   [`approx::ulps_eq!`] and their `assert_` forms) compare projectively, at
+///   rounding level, the unit-normalized vectors up to one sign:
+///
+///   ```text
+///   X̂ = (X/m) / ‖X/m‖,  m = maxᵢ |Xᵢ|        (no overflow, any scale)
+///   X ≈ Y  ⇔  ∀i: |X̂ᵢ − Ŷᵢ| ≤ ε   or   ∀i: |X̂ᵢ + Ŷᵢ| ≤ ε
+///   ```
+///
+///   ε is an absolute bound on coordinates in [−1, 1], hence scale-free;
+///   the default `8·f64::EPSILON` ≈ 1.8e-15 covers the rounding of the
+///   normalization. The relative and ulps forms apply `f64`'s own test to
+///   each pair (X̂ᵢ, ±Ŷᵢ), so tolerance edge cases (NaN, negative) behave as
+///   for `f64`; a vector with a NaN or infinite coordinate (which no
+///   constructor accepts) equals nothing.
+/// * [`coincides`](crate::Element::coincides) and
+///   [`coincides_within`](crate::Element::coincides_within) compare
+///   projectively at a *geometric* tolerance: the sine of the angle between
+///   the lines spanned in ℝ⁴ ([`projective_distance`](crate::projective_distance))
+///   is at most `tol`, [`INCIDENCE_TOLERANCE`](crate::INCIDENCE_TOLERANCE)
+///   = 1e-9 by default. The two tolerances bound each other (up to
+///   rounding): `coincides_within(t)` ⇒ `abs_diff_eq(√2·t)`, and
+///   `abs_diff_eq(ε)` ⇒ `coincides_within(2ε)`.
+///
+/// ```
+/// use approx::assert_relative_eq;
+/// use developable::{Element, Point};
+/// use glam::DVec4;
+/// let x = DVec4::new(1.0, 2.0, 3.0, 1.0);
+/// let (p, q) = (Point::try_from_homogeneous(x).unwrap(), Point::try_from_homogeneous(2.0 * x).unwrap());
+/// assert_ne!(p, q); // different vectors …
+/// assert_relative_eq!(p, q); // … of the same point
+/// assert!(p.coincides(q));
+/// assert_eq!(p.to_cartesian(), q.to_cartesian());
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde",
