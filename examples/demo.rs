@@ -328,7 +328,11 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     println!("  twisted cubic between x = −1 and x = 2: cuspidal edge for t in {cusp:?}");
     r.check(
         "the patch across the cuspidal edge is refused by default",
-        if refused && cusp == [(0.0, 1.0)] { 0.0 } else { 1.0 },
+        if refused && cusp == [(0.0, 1.0)] {
+            0.0
+        } else {
+            1.0
+        },
         0.0,
     );
     let folded = Conversion {
@@ -344,10 +348,34 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     );
     let mut rows = vec![
         row("twisted cubic", &tangent, one_a, one_b, &folder)?,
-        row("cone", &cone, pl(0.0, 0.0, 1.0, -0.5)?, pl(0.0, 0.0, 1.0, -2.0)?, &folder)?,
-        row("cylinder", &cylinder, Plane::XY, pl(0.0, 0.0, 1.0, -1.0)?, &folder)?,
-        row("cylinder + 1e-9", &perturbed, Plane::XY, pl(0.0, 0.0, 1.0, -1.0)?, &folder)?,
-        row("dual B-spline", bspline, pl(0.0, 0.0, 1.0, 0.5)?, pl(0.0, 0.0, 1.0, -0.5)?, &folder)?,
+        row(
+            "cone",
+            &cone,
+            pl(0.0, 0.0, 1.0, -0.5)?,
+            pl(0.0, 0.0, 1.0, -2.0)?,
+            &folder,
+        )?,
+        row(
+            "cylinder",
+            &cylinder,
+            Plane::XY,
+            pl(0.0, 0.0, 1.0, -1.0)?,
+            &folder,
+        )?,
+        row(
+            "cylinder + 1e-9",
+            &perturbed,
+            Plane::XY,
+            pl(0.0, 0.0, 1.0, -1.0)?,
+            &folder,
+        )?,
+        row(
+            "dual B-spline",
+            bspline,
+            pl(0.0, 0.0, 1.0, 0.5)?,
+            pl(0.0, 0.0, 1.0, -0.5)?,
+            &folder,
+        )?,
     ];
     let (max_k, max_dist) = measure(&both_sheets, &tangent)?;
     write_mesh(&both_sheets, "twisted cubic, both sheets", &folder)?;

@@ -484,7 +484,9 @@ impl fmt::Display for ElementDefect {
 impl fmt::Display for TwoViewDefect {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            TwoViewDefect::CoincidentReferencePlanes => f.write_str("the reference planes coincide"),
+            TwoViewDefect::CoincidentReferencePlanes => {
+                f.write_str("the reference planes coincide")
+            }
             TwoViewDefect::GAlphaOffAlpha => f.write_str("G^α does not lie in α"),
             TwoViewDefect::GBetaOffBeta => f.write_str("G^β does not lie in β"),
             TwoViewDefect::CoincidentGeneratorPoints => {
@@ -497,7 +499,10 @@ impl fmt::Display for TwoViewDefect {
                 f.write_str("the further point lies on the generator")
             }
             TwoViewDefect::TangentPlaneIsReference(p) => {
-                write!(f, "the plane through the generator and the further point is {p}")
+                write!(
+                    f,
+                    "the plane through the generator and the further point is {p}"
+                )
             }
         }
     }
@@ -694,10 +699,12 @@ mod tests {
 
     #[test]
     fn checks() {
-        assert!(check_homogeneous(glam::DVec4::ZERO, 3)
+        assert!(
+            check_homogeneous(glam::DVec4::ZERO, 3)
                 == Err(Error::ZeroVector {
                     at: Index::Element(3)
-                }));
+                })
+        );
         assert!(matches!(
             check_homogeneous(glam::DVec4::new(f64::NAN, 0.0, 0.0, 1.0), 1),
             Err(Error::NonFinite {

@@ -13,7 +13,9 @@
 //! over homogeneous vectors.
 //!
 //! * Projective primitives: [`Point`], [`Plane`], [`Line`] (Plücker
-//!   coordinates), the triple [`wedge`], [`Projectivity`].
+//!   coordinates), the triple [`wedge`] (and its scale-keeping multilinear
+//!   form [`wedge_homogeneous`]), [`Projectivity`]; the `approx` traits
+//!   compare them projectively (up to a factor and sign).
 //! * Rational curves over either kind: [`RationalBezier`],
 //!   [`RationalBSpline`] (with the aliases [`BezierCurve`], [`DualBezier`],
 //!   [`BSplineCurve`], [`DualBSpline`]), validated [`KnotVector`]s, the
@@ -21,7 +23,8 @@
 //!   [`PointCurve`] (curvature, torsion, tangent) and [`PlaneCurve`]
 //!   (tangent plane, generator, point of regression, classification,
 //!   convexity criterion).
-//! * Developables (§4): default frame planes ([`FrameChoice`]), the
+//! * Developables (§4): the signs of the control planes
+//!   ([`orient_planes`]), default frame planes ([`FrameChoice`]), the
 //!   [`DevelopableKind`] (pencil, cone, cylinder, tangent surface), the line
 //!   of regression, planar sections, the two-view helper
 //!   [`two_view_traces`], G¹ continuations and [`geometric_continuity`].
@@ -80,8 +83,9 @@ pub use curve::{
     geometric_continuity,
 };
 pub use developable::{
-    Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice, PlaneCurve,
-    PointCurveDevelopables, SectionLines, TwoViewTraces, default_frame_planes, two_view_traces,
+    Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
+    Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
+    default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
     Argument, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane, TwoViewDefect,
@@ -89,7 +93,7 @@ pub use error::{
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
-    projective_distance, wedge,
+    projective_distance, wedge, wedge_homogeneous,
 };
 pub use surface::{CartesianPartials, Mesh, RationalSurface, developability_defect};
 
@@ -106,9 +110,10 @@ pub use surface::{CartesianPartials, Mesh, RationalSurface, developability_defec
 /// ```
 pub mod prelude {
     pub use crate::{
-        BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind, DualBSpline,
-        DualBezier, Element, Error, FrameChoice, KnotVector, Line, Mesh, Plane, PlaneCurve, Point,
-        PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier,
-        RationalCurve, RationalSurface, developability_defect, geometric_continuity, wedge,
+        BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
+        DualBSpline, DualBezier, Element, Error, FrameChoice, KnotVector, Line, Mesh, Orientation,
+        Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity,
+        RationalBSpline, RationalBezier, RationalCurve, RationalSurface, developability_defect,
+        geometric_continuity, orient_planes, wedge,
     };
 }

@@ -146,7 +146,10 @@ impl<E: Element> RationalBSpline<E> {
     /// assert!(u.frame(0).unwrap().coincides(f[0]) && u.frame(1).unwrap().coincides(f[1]));
     /// ```
     pub fn from_frames(knots: KnotVector, elements: &[E], frames: &[E]) -> Result<Self, Error> {
-        Self::try_new(knots, super::frame_elements::normalize_with_frames(elements, frames)?)
+        Self::try_new(
+            knots,
+            super::frame_elements::normalize_with_frames(elements, frames)?,
+        )
     }
 
     /// The Bézier curve as a B-spline on [0, 1].

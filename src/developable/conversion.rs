@@ -10,11 +10,9 @@ use super::products::{
     Piece, check_generator_jumps, join_spans_raw, regression_vectors, section_vectors,
 };
 use crate::curve::{bernstein_roots, bezier_value};
-use crate::error::{ReferencePlane};
+use crate::error::ReferencePlane;
 use crate::projective::wedge_vectors;
-use crate::{
-    CurveForm, Element, Error, KnotVector, MAX_DEGREE, Plane, RationalSurface,
-};
+use crate::{CurveForm, Element, Error, KnotVector, MAX_DEGREE, Plane, RationalSurface};
 
 /// Relative size below which a row vector at a root of its weight counts
 /// as zero (a base point rather than a point at infinity). The weight's
@@ -120,7 +118,10 @@ fn finish<C: CurveForm<Element = Plane>>(
         curve.tangent(ta)?;
         return Err(Error::SharedGenerator { t: ta });
     }
-    for (root, plane) in roots.iter().zip([ReferencePlane::Alpha, ReferencePlane::Beta]) {
+    for (root, plane) in roots
+        .iter()
+        .zip([ReferencePlane::Alpha, ReferencePlane::Beta])
+    {
         match *root {
             Some((t, true)) => return Err(Error::ReferenceContainsGenerator { t, plane }),
             Some((t, false)) => return Err(Error::PatchAtInfinity { t, plane }),
@@ -162,9 +163,13 @@ pub(crate) fn convert<C: CurveForm<Element = Plane>>(
     check_generator_jumps(curve)?;
     let join = |g: Plane| {
         let g = g.homogeneous();
-        join_spans_raw(curve, 2 * m - 2, |mu| m - 1 + mu, 1, |b| {
-            section_vectors(b, g)
-        })
+        join_spans_raw(
+            curve,
+            2 * m - 2,
+            |mu| m - 1 + mu,
+            1,
+            |b| section_vectors(b, g),
+        )
     };
     let (a, b) = (join(alpha)?, join(beta)?);
     if !options.allow_cuspidal_edge
@@ -237,7 +242,11 @@ fn cuspidal_in<C: CurveForm<Element = Plane>>(
                 continue;
             };
             let r = wedge_vectors(u0 / common, u1 / common, u2 / common);
-            let x = [r, bezier_value(&pa.vectors, s), bezier_value(&pb.vectors, s)];
+            let x = [
+                r,
+                bezier_value(&pa.vectors, s),
+                bezier_value(&pb.vectors, s),
+            ];
             if inside(x, al, be) {
                 match out.last_mut() {
                     Some(last) if last.1 >= t0 => last.1 = t1,
@@ -292,9 +301,13 @@ pub(crate) fn cuspidal_intervals<C: CurveForm<Element = Plane>>(
     check_generator_jumps(curve)?;
     let join = |g: Plane| {
         let g = g.homogeneous();
-        join_spans_raw(curve, 2 * m - 2, |mu| m - 1 + mu, 1, |b| {
-            section_vectors(b, g)
-        })
+        join_spans_raw(
+            curve,
+            2 * m - 2,
+            |mu| m - 1 + mu,
+            1,
+            |b| section_vectors(b, g),
+        )
     };
     let (a, b) = (join(alpha)?, join(beta)?);
     Ok(cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces))

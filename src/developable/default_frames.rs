@@ -192,7 +192,8 @@ mod tests {
         let v = f.unit().unwrap().homogeneous();
         assert!((v.dot(inside.homogeneous()).abs() - 0.5).abs() < 1e-15);
         // The other choice is x = 0, through the inside point.
-        let g = default_frame_planes(&[a, b], &FrameChoice::PerLeg(vec![Bisector::Difference])).unwrap()[0];
+        let g = default_frame_planes(&[a, b], &FrameChoice::PerLeg(vec![Bisector::Difference]))
+            .unwrap()[0];
         assert!(g.contains(inside));
     }
 

@@ -5,10 +5,10 @@
 //! [`DualBSpline`](crate::DualBSpline): the family of its tangent planes.
 //! The curve machinery gives tangent planes, generators, points of
 //! regression and osculating quadratic cones; this module adds what is
-//! specific to surfaces: default frame planes, the line of regression, the
-//! classification, planar sections, the two-view design helper, G¹ joins
-//! and contact checks, the convexity criterion and the conversion to the
-//! tensor-product point form.
+//! specific to surfaces: the orientation of control planes, default frame
+//! planes, the line of regression, the classification, planar sections,
+//! the two-view design helper, G¹ joins and contact checks, the convexity
+//! criterion and the conversion to the tensor-product point form.
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
@@ -16,6 +16,7 @@ mod classify;
 mod conversion;
 mod convexity;
 mod default_frames;
+mod orient;
 mod plane_curve;
 mod point_curve;
 mod products;
@@ -28,7 +29,8 @@ pub(crate) use convexity::convexity_criterion;
 pub use classify::{CLASSIFICATION_TOLERANCE, Classification, DevelopableKind};
 pub use conversion::Conversion;
 pub use default_frames::{Bisector, FrameChoice, default_frame_planes};
-pub use point_curve::PointCurveDevelopables;
-pub use section::{SectionLines, TwoViewTraces};
+pub use orient::{Orientation, orient_planes};
 pub use plane_curve::PlaneCurve;
+pub use point_curve::PointCurveDevelopables;
 pub use section::two_view_traces;
+pub use section::{SectionLines, TwoViewTraces};

@@ -3,9 +3,9 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use super::{CLASSIFICATION_TOLERANCE, Classification};
 use super::conversion::Conversion;
 use super::section::SectionLines;
+use super::{CLASSIFICATION_TOLERANCE, Classification};
 use crate::{CurveForm, Error, Line, Plane, Point, RationalSurface};
 
 /// The envelope geometry of a rational curve of planes U(t), i.e. of a

@@ -211,9 +211,13 @@ pub(crate) fn tangent_wedge<C: CurveForm>(
     check_product_degree(m, 2, 2)?;
     check_generator_jumps(curve)?;
     let g = gamma.vector();
-    join_spans(curve, 2 * m - 2, |mu| m - 1 + mu, 1, |b| {
-        section_vectors(b, g)
-    })
+    join_spans(
+        curve,
+        2 * m - 2,
+        |mu| m - 1 + mu,
+        1,
+        |b| section_vectors(b, g),
+    )
 }
 
 /// The curve of the dual kind C(t) ∧ C′(t) ∧ C″(t) (up to a factor): for a

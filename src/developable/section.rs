@@ -102,7 +102,9 @@ pub fn two_view_traces(
         return fail(TwoViewDefect::FurtherPointOnGenerator);
     };
     let trace = |plane: Plane, which| {
-        Line::from_planes(u, plane).ok_or(Error::TwoView(TwoViewDefect::TangentPlaneIsReference(which)))
+        Line::from_planes(u, plane).ok_or(Error::TwoView(TwoViewDefect::TangentPlaneIsReference(
+            which,
+        )))
     };
     Ok(TwoViewTraces {
         tangent_plane: u,
@@ -159,4 +161,3 @@ impl crate::DualBSpline {
         cuts.windows(2).map(|w| self.segment(w[0], w[1])).collect()
     }
 }
-

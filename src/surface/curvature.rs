@@ -337,10 +337,7 @@ mod tests {
         }
         // t = 1 is the pole: the whole row collapses, S_u = 0.
         for u in [0.0, 0.3, 1.0] {
-            assert!(matches!(
-                s.normal(1.0, u),
-                Err(Error::Degenerate { .. })
-            ));
+            assert!(matches!(s.normal(1.0, u), Err(Error::Degenerate { .. })));
             assert!(s.gaussian_curvature(1.0, u).is_err());
             assert!(s.mean_curvature(1.0, u).is_err());
         }

@@ -154,10 +154,10 @@ impl RationalSurface {
 
 #[cfg(test)]
 mod tests {
-    use crate::PlaneCurve;
     use super::super::fixtures;
     use super::*;
     use crate::KnotVector;
+    use crate::PlaneCurve;
 
     #[test]
     fn developables_have_rounding_sized_defect() {

@@ -174,7 +174,9 @@ mod tests {
         assert!(matches!(
             s.grid_pointwise_into(&[f64::NAN, 1.0], &[0.0, 0.5], &mut out),
             Err(Error::ParameterOutOfDomain {
-                parameter: crate::Parameter::T, .. })
+                parameter: crate::Parameter::T,
+                ..
+            })
         ));
         assert_eq!(out, [DVec4::ONE; 4]);
         // Empty grids are fine; an empty u-list with t's needs no output.

@@ -390,7 +390,9 @@ mod tests {
         assert!(matches!(
             s.homogeneous_partials_into(0.4, 1.0 + 1e-12, 1, &mut d),
             Err(Error::ParameterOutOfDomain {
-                parameter: crate::Parameter::U, .. })
+                parameter: crate::Parameter::U,
+                ..
+            })
         ));
         // High degrees take the large scratch table without trouble.
         let big = RationalSurface::from_bezier_net(vec![
