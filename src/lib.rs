@@ -36,7 +36,7 @@
 //!   any rational ruled surface.
 //! * Feature `serde`: validated Serialize/Deserialize for the public types.
 //!
-//! Conventions (`MATH.md` §1): homogeneous vectors put the weight **last**,
+//! Conventions ([notes](crate::math) §1): homogeneous vectors put the weight **last**,
 //! a plane (a, b, c, d) is ax + by + cz + dw = 0, and every tolerance is
 //! scale-free (see [`INCIDENCE_TOLERANCE`], [`DEPENDENCE_TOLERANCE`]).
 //!
@@ -76,6 +76,11 @@ mod surface;
 
 #[doc = include_str!("../docs/math.md")]
 pub mod math {}
+
+/// The README's quick start, compiled and run as a doc test.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
 
 pub use curve::{
     BSplineCurve, BezierCurve, Continuity, CurveForm, DualBSpline, DualBezier, KnotVector, Level,

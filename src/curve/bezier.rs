@@ -126,7 +126,7 @@ impl<E: Element> RationalBezier<E> {
     }
 
     /// A curve from control elements given up to scale and one frame
-    /// element per leg (`MATH.md` §2). The vectors are normalized so that
+    /// element per leg ([notes](crate::math) §2). The vectors are normalized so that
     /// `Fᵢ ∝ Bᵢ + Bᵢ₊₁`; errors name the leg whose frame is off the line
     /// of its elements or at one of them.
     ///

@@ -134,7 +134,7 @@ impl<E: Element> RationalBSpline<E> {
     }
 
     /// A curve from control elements given up to scale and one frame
-    /// element per leg (`MATH.md` §2), see
+    /// element per leg ([notes](crate::math) §2), see
     /// [`RationalBezier::from_frames`].
     ///
     /// ```

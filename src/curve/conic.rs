@@ -1,6 +1,6 @@
 //! Osculating conics of rational curves, and dually osculating quadratic
 //! cones of developables ([Pottmann & Farin 1995], §3, eq. 4–5 and
-//! Remark 3.1; `MATH.md` §2).
+//! Remark 3.1; [notes](crate::math) §2).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

@@ -1,6 +1,6 @@
 //! G¹ joins and the order of geometric contact of two curves at a common
 //! element — for curves of planes, of two developables along a common
-//! generator ([Pottmann & Farin 1995], §2 and §4; `MATH.md` §3).
+//! generator ([Pottmann & Farin 1995], §2 and §4; [notes](crate::math) §3).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
@@ -125,7 +125,7 @@ where
     }
 }
 
-/// The G¹ continuation of a curve's end (`MATH.md` §3): the first two
+/// The G¹ continuation of a curve's end ([notes](crate::math) §3): the first two
 /// control elements C₀, C₁ of a following curve that meets this one with a
 /// common tangent (for planes: a common generator and tangent plane),
 ///

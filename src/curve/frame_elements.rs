@@ -1,5 +1,5 @@
 //! Frame elements: the projectively meaningful replacement for weights
-//! ([Pottmann & Farin 1995], §3; `MATH.md` §2).
+//! ([Pottmann & Farin 1995], §3; [notes](crate::math) §2).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

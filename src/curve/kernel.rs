@@ -1,6 +1,6 @@
 //! The evaluation kernels, written once over raw homogeneous vectors: they
 //! serve curves of points and curves of planes alike (principle of duality,
-//! `MATH.md` §2). Nothing here allocates; scratch space lives on the stack.
+//! [notes](crate::math) §2). Nothing here allocates; scratch space lives on the stack.
 
 use glam::DVec4;
 
@@ -40,7 +40,7 @@ pub(crate) fn with_copy<R>(src: &[DVec4], f: impl FnOnce(&mut [DVec4]) -> R) -> 
 
 /// The vectors of one intermediate step of the de Casteljau or de Boor
 /// algorithm: level r of a degree-m curve holds m − r + 1 vectors
-/// (`MATH.md` §2). Level m is the curve point; level m − 1 spans the
+/// ([notes](crate::math) §2). Level m is the curve point; level m − 1 spans the
 /// tangent (points) or the generator (planes); level m − 2 spans the
 /// osculating plane (points) or meets in the point of regression (planes).
 ///

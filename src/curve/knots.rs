@@ -8,7 +8,7 @@ use super::MAX_DEGREE;
 const MIN_SPAN: f64 = 1e-12;
 
 /// A validated knot vector u₀ ≤ u₁ ≤ … ≤ `u_{n+m+1}` of a B-spline of degree m
-/// with n + 1 control elements (`MATH.md` §2; Piegl & Tiller, ch. 2).
+/// with n + 1 control elements ([notes](crate::math) §2; Piegl & Tiller, ch. 2).
 ///
 /// ```text
 /// domain [u_m, u_{n+1}],   span k: u_k ≤ t < u_{k+1},  m ≤ k ≤ n

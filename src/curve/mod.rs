@@ -1,5 +1,5 @@
 //! Rational Bézier and B-spline curves whose elements are points or planes
-//! ([Pottmann & Farin 1995], §3; `MATH.md` §2).
+//! ([Pottmann & Farin 1995], §3; [notes](crate::math) §2).
 //!
 //! One implementation serves both kinds: the kernels in `kernel` run on raw
 //! homogeneous vectors, and [`RationalCurve`] provides evaluation, levels,

@@ -126,7 +126,7 @@ pub trait PointCurve: RationalCurve<Element = Point> {
     }
 
     /// The tangent line at t, spanned by the two points of the penultimate
-    /// de Casteljau / de Boor step (`MATH.md` §2): the point-curve name of
+    /// de Casteljau / de Boor step ([notes](crate::math) §2): the point-curve name of
     /// [`RationalCurve::tangent`]. Errors where they coincide (a singular
     /// point).
     ///

@@ -7,7 +7,7 @@ use super::{Level, roots};
 use crate::projective::DEPENDENCE_TOLERANCE;
 use crate::{Element, Error};
 
-/// A rational curve over homogeneous elements (`MATH.md` §2):
+/// A rational curve over homogeneous elements ([notes](crate::math) §2):
 ///
 /// ```text
 /// C(t) = Σᵢ Nᵢᵐ(t)·Dᵢ,   t ∈ [a, b]
@@ -223,7 +223,7 @@ pub trait RationalCurve {
     }
 
     /// The two vectors of the penultimate step (level m − 1): for points
-    /// they span the tangent line, for planes the generator (`MATH.md` §2).
+    /// they span the tangent line, for planes the generator ([notes](crate::math) §2).
     ///
     /// ```
     /// use developable::{BezierCurve, RationalCurve};
@@ -265,7 +265,7 @@ pub trait RationalCurve {
     }
 
     /// The tangent at t: the line of the two elements of the penultimate
-    /// de Casteljau / de Boor step (`MATH.md` §2–3) — for a curve of points
+    /// de Casteljau / de Boor step ([notes](crate::math) §2–3) — for a curve of points
     /// their join, the tangent line ([`PointCurve::tangent_line`]); for a
     /// curve of planes their meet, the generator
     /// (`PlaneCurve::generator`). One algorithm for both kinds, by duality:
@@ -351,7 +351,7 @@ pub trait RationalCurve {
 
     /// The first two control elements C₀, C₁ of a curve that continues
     /// this one with G¹ contact at its end (for planes: a developable
-    /// joined along the last generator, `MATH.md` §3):
+    /// joined along the last generator, [notes](crate::math) §3):
     ///
     /// ```text
     /// C₀ = Aₘ,   C₁ = Aₘ + ρ·(Aₘ − Aₘ₋₁),   ρ > 0
@@ -375,7 +375,7 @@ pub trait RationalCurve {
         super::continuity::g1_continuation(self, ratio)
     }
 
-    /// The point λ of leg i of the projective control polygon (`MATH.md` §2,
+    /// The point λ of leg i of the projective control polygon ([notes](crate::math) §2,
     /// Fig. 1 of the paper): the segment of the line DᵢDᵢ₊₁ that contains
     /// the frame element,
     ///
@@ -413,7 +413,7 @@ pub trait RationalCurve {
     /// The number of sign changes of `H·D₀, …, H·Dₙ` for a dual element H
     /// (a plane for a point curve, a point for a plane curve), skipping
     /// values with `|H·Dᵢ| ≤ τ·‖H‖‖Dᵢ‖`, τ = [`DEPENDENCE_TOLERANCE`].
-    /// By the projective variation-diminishing property (`MATH.md` §2) it
+    /// By the projective variation-diminishing property ([notes](crate::math) §2) it
     /// bounds the number of roots of `H·C(t)` inside the domain, whatever
     /// the signs of the weights.
     ///

@@ -1,6 +1,6 @@
 //! Sign changes and roots of polynomials in Bernstein form: the tools that
 //! make the projective variation-diminishing property testable
-//! (`MATH.md` §2).
+//! ([notes](crate::math) §2).
 
 use super::MAX_DEGREE;
 use crate::projective::DEPENDENCE_TOLERANCE;

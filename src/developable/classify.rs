@@ -1,6 +1,6 @@
 //! Classification of a developable by the rank of its control planes:
 //! plane, pencil, cone, cylinder or tangent surface ([Pottmann & Farin
-//! 1995], §2 and §4; `MATH.md` §3).
+//! 1995], §2 and §4; [notes](crate::math) §3).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

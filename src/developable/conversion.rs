@@ -1,6 +1,6 @@
 //! Conversion of a dual Bézier or B-spline developable into the rational
 //! tensor-product form of degree (2m − 2, 1) ([Pottmann & Farin 1995], §5,
-//! eq. 9–12; `MATH.md` §4).
+//! eq. 9–12; [notes](crate::math) §4).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

@@ -1,5 +1,5 @@
 //! Default frame planes: the planes of symmetry of consecutive control
-//! planes ([Pottmann & Farin 1995], end of §4; `MATH.md` §3).
+//! planes ([Pottmann & Farin 1995], end of §4; [notes](crate::math) §3).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

@@ -1,5 +1,5 @@
 //! Developable surfaces as dual curves of planes ([Pottmann & Farin 1995],
-//! §4–5; `MATH.md` §3–4).
+//! §4–5; [notes](crate::math) §3–4).
 //!
 //! A developable is a [`DualBezier`](crate::DualBezier) or
 //! [`DualBSpline`](crate::DualBSpline): the family of its tangent planes.

@@ -1,5 +1,5 @@
 //! Orienting a sequence of control planes: choosing the sign of each
-//! plane's vector ([Pottmann & Farin 1995], §4; `MATH.md` §3).
+//! plane's vector ([Pottmann & Farin 1995], §4; [notes](crate::math) §3).
 //!
 //! A plane V and −V are the same plane, but as control vectors of a dual
 //! curve U(t) = Σ Nᵢ(t)·Dᵢ the sign acts like a weight: flipping one Dᵢ

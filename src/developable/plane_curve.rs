@@ -1,5 +1,5 @@
 //! What only a curve of planes has: the generator and the point of the
-//! line of regression ([Pottmann & Farin 1995], §4; `MATH.md` §3).
+//! line of regression ([Pottmann & Farin 1995], §4; [notes](crate::math) §3).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
@@ -170,7 +170,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// C(t) is the point where the generator at t meets γ. A B-spline
     /// section C = U ∧ U′ ∧ γ / m is C^{m−μ−1} at a knot of multiplicity μ,
     /// which appears with multiplicity m − 1 + μ; each span is the Bézier
-    /// section of its piece divided by the span length (`MATH.md` §4). The
+    /// section of its piece divided by the span length ([notes](crate::math) §4). The
     /// same code gives the cone over a point curve
     /// ([`PointCurveDevelopables::projecting_cone`](crate::PointCurveDevelopables::projecting_cone)).
     /// Errors for m < 2, for a knot of multiplicity m
@@ -219,7 +219,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// ```
     ///
     /// R(t) is the common point of the three planes of the antepenultimate
-    /// step (`MATH.md` §3), so R(t) = [`regression_point`](PlaneCurve::regression_point)(t).
+    /// step ([notes](crate::math) §3), so R(t) = [`regression_point`](PlaneCurve::regression_point)(t).
     /// A B-spline's R = U ∧ U′ ∧ U″ (up to a constant) is C^{m−μ−2} at a
     /// knot of multiplicity μ, which appears with multiplicity 2m − 4 + μ;
     /// each span is divided by h³. The same code gives the osculating

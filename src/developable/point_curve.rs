@@ -1,6 +1,6 @@
 //! The developables a curve of points defines, by the same products that
 //! give a developable's sections and line of regression (duality,
-//! [Pottmann & Farin 1995], §2–4; `MATH.md` §3).
+//! [Pottmann & Farin 1995], §2–4; [notes](crate::math) §3).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

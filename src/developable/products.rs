@@ -1,5 +1,5 @@
 //! The multilinear wedge products of Bernstein sums behind the section
-//! curves (eq. 10–11) and the line of regression (`MATH.md` §3–4),
+//! curves (eq. 10–11) and the line of regression ([notes](crate::math) §3–4),
 //! written once for both forms (a Bézier curve is a one-span B-spline) and
 //! both kinds: C ∧ C′ ∧ γ is the section of a curve of planes with a plane
 //! γ and the cone from a point γ over a curve of points; C ∧ C′ ∧ C″ is
@@ -57,7 +57,7 @@ pub(crate) fn section_vectors(b: &[DVec4], gamma: DVec4) -> Vec<DVec4> {
 }
 
 /// The Bézier points of the line of regression of a dual Bézier curve of
-/// degree m ≥ 2 (`MATH.md` §3), the wedge of the three planes of the
+/// degree m ≥ 2 ([notes](crate::math) §3), the wedge of the three planes of the
 /// antepenultimate de Casteljau step:
 ///
 /// ```text
@@ -127,7 +127,7 @@ pub(crate) struct Piece {
 /// degree whose interior knots have multiplicity `multiplicity(μ)` (μ: the
 /// knot's multiplicity in the curve). Each span's Bézier vectors
 /// `piece(b)` are in the span's local parameter s = (t − a)/h; a product of
-/// r derivatives picks up hʳ, so they are divided by `h^power` (`MATH.md`
+/// r derivatives picks up hʳ, so they are divided by `h^power` ([notes](crate::math)
 /// §4: the span-length factor) before joining.
 pub(crate) fn join_spans_raw<C: CurveForm>(
     curve: &C,

@@ -1,6 +1,6 @@
 //! Planar sections of developables (the intersection property), their
 //! dual, the cones over point curves, and the two-view design helper
-//! ([Pottmann & Farin 1995], §4; `MATH.md` §3).
+//! ([Pottmann & Farin 1995], §4; [notes](crate::math) §3).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

@@ -4,7 +4,7 @@ use glam::{DVec3, DVec4};
 
 use super::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE, Plane, Point, Projectivity};
 
-/// A line of P³ in Plücker coordinates (direction d, moment m), `MATH.md` §1:
+/// A line of P³ in Plücker coordinates (direction d, moment m), [notes](crate::math) §1:
 ///
 /// ```text
 /// from points P = (p, p_w), Q = (q, q_w):  d = p_w·q − q_w·p,   m = p × q

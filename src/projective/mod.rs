@@ -1,5 +1,5 @@
 //! Homogeneous projective geometry in P³: points, planes, lines and
-//! projective maps ([Pottmann & Farin 1995], §2; conventions in `MATH.md` §1).
+//! projective maps ([Pottmann & Farin 1995], §2; conventions in [notes](crate::math) §1).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

@@ -7,7 +7,7 @@ use crate::Error;
 use crate::error::check_homogeneous;
 
 /// A plane of real projective 3-space: a non-zero, finite homogeneous vector
-/// `V = (a, b, c, d)` (`MATH.md` §1),
+/// `V = (a, b, c, d)` ([notes](crate::math) §1),
 ///
 /// ```text
 /// V = { X : V·X = a·x + b·y + c·z + d·w = 0 },   Euclidean normal n = (a, b, c)
@@ -266,7 +266,7 @@ impl Plane {
     /// V̂₁ + V̂₂ and V̂₁ − V̂₂,   V̂ = V/‖n‖
     /// ```
     ///
-    /// (`MATH.md` §3, the default frame planes). For parallel planes one of
+    /// ([notes](crate::math) §3, the default frame planes). For parallel planes one of
     /// them is the mid-plane and the other the plane at infinity. `None`
     /// when either plane is at infinity or the two coincide (then one
     /// bisector is undefined).

@@ -7,7 +7,7 @@ use crate::Error;
 use crate::error::check_homogeneous;
 
 /// A point of real projective 3-space: a non-zero, finite homogeneous vector
-/// `X = (x, y, z, w)`, weight **last** (`MATH.md` §1).
+/// `X = (x, y, z, w)`, weight **last** ([notes](crate::math) §1).
 ///
 /// ```text
 /// Cartesian point (x/w, y/w, z/w) for w ≠ 0;   w = 0: a point at infinity

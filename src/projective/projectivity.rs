@@ -11,7 +11,7 @@ use crate::Error;
 /// points:  X ↦ M·X        planes:  V ↦ M⁻ᵀ·V
 /// ```
 ///
-/// so that incidence is kept: `(M⁻ᵀV)·(MX) = V·X` (`MATH.md` §1). The
+/// so that incidence is kept: `(M⁻ᵀV)·(MX) = V·X` ([notes](crate::math) §1). The
 /// inverse is computed once, at construction.
 ///
 /// ```

@@ -12,7 +12,7 @@ use super::{DEPENDENCE_TOLERANCE, Element};
 /// ```
 ///
 /// (subscripts: the rows kept in the 3×3 minor). Zero exactly when A, B, C
-/// are linearly dependent. `MATH.md` §1.
+/// are linearly dependent. [notes](crate::math) §1.
 #[inline]
 #[must_use]
 pub(crate) fn wedge_vectors(a: DVec4, b: DVec4, c: DVec4) -> DVec4 {
@@ -25,7 +25,7 @@ pub(crate) fn wedge_vectors(a: DVec4, b: DVec4, c: DVec4) -> DVec4 {
 
 /// The triple wedge of three elements of one kind, an element of the dual
 /// kind: three points span a plane, three planes meet in a point
-/// (principle of duality, `MATH.md` §1).
+/// (principle of duality, [notes](crate::math) §1).
 ///
 /// ```text
 /// K = A∧B∧C,   K·X = det[A, B, C, X]
@@ -69,7 +69,7 @@ pub fn wedge<E: Element>(a: E, b: E, c: E) -> Option<E::Dual> {
 }
 
 /// The exact multilinear triple wedge K = A∧B∧C of three homogeneous
-/// vectors, keeping their scales (the 4D cross product, `MATH.md` §1):
+/// vectors, keeping their scales (the 4D cross product, [notes](crate::math) §1):
 ///
 /// ```text
 /// K·X = det[A, B, C, X]   for every X ∈ ℝ⁴,

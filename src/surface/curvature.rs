@@ -1,5 +1,5 @@
 //! Unit normal, fundamental forms, Gaussian and mean curvature of a
-//! rational surface (classical differential geometry; `MATH.md` §4:
+//! rational surface (classical differential geometry; [notes](crate::math) §4:
 //! a developable has K = 0 away from its line of regression).
 
 use crate::error::Undefined;
@@ -116,7 +116,7 @@ impl CartesianPartials {
     ///
     /// (the denominator computed as the right-hand side, free of
     /// cancellation). K = 0 on a developable away from its line of
-    /// regression (`MATH.md` §4). `None` at a singular point or when the
+    /// regression ([notes](crate::math) §4). `None` at a singular point or when the
     /// result is not finite.
     ///
     /// ```
@@ -359,7 +359,7 @@ mod tests {
     fn normal_and_curvature_are_scale_free() {
         // Scaling space by λ keeps the normal and multiplies K by 1/λ², H
         // by 1/λ, also where ‖S_t × S_u‖² would underflow (λ = 1e-150).
-        // (Coordinates beyond 1e12·|w| count as infinity, `MATH.md` §1.)
+        // (Coordinates beyond 1e12·|w| count as infinity, [notes](crate::math) §1.)
         let s = fixtures::saddle((-1.0, 2.0), (0.5, 1.5));
         let (n, k, h) = (
             s.normal(0.3, 0.4).unwrap(),

@@ -1,5 +1,5 @@
 //! The developability check of a rational ruled surface given by two rows
-//! ([Pottmann & Farin 1995], §5; `MATH.md` §4).
+//! ([Pottmann & Farin 1995], §5; [notes](crate::math) §4).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
@@ -21,7 +21,7 @@ use crate::{Error, Point, RationalBSpline, RationalCurve};
 ///
 /// (a sample with a zero factor in the denominator counts as 0, since the
 /// determinant vanishes with it). The ruled surface is developable exactly
-/// when det[A, A′, B, B′] ≡ 0 (`MATH.md` §4: the tangent plane is the same
+/// when det[A, A′, B, B′] ≡ 0 ([notes](crate::math) §4: the tangent plane is the same
 /// along each generator; in Cartesian terms det(`S_t`, `S_u`, `S_tu`) = 0,
 /// i.e. K = 0). By Hadamard's inequality 0 ≤ δ ≤ 1, and δ is invariant
 /// under scaling either row by a constant; δ is rounding-sized (≈ 1e-15)
@@ -185,7 +185,7 @@ mod tests {
 
     #[test]
     fn tangent_surface_of_the_twisted_cubic_is_developable() {
-        // S = c + u·c′, c = (t, t², t³) (`MATH.md` §5): exact polynomial
+        // S = c + u·c′, c = (t, t², t³) ([notes](crate::math) §5): exact polynomial
         // rows, so rounding only. Moving one control point of the row
         // u = 1 by 0.1 makes it a skew ruled surface.
         let s = fixtures::tangent_surface();
@@ -227,7 +227,7 @@ mod tests {
 
     #[test]
     fn converted_dual_curves_are_developable() {
-        // `MATH.md` §4: the (2m − 2, 1) net of a dual curve between two
+        // [notes](crate::math) §4: the (2m − 2, 1) net of a dual curve between two
         // reference planes has det[A, A′, B, B′] ≡ 0 and K = 0 away from
         // the line of regression. Rounding of the conversion's wedges and
         // of the quotient rule only (observed: defect ≈ 5e-17, |K| ≈ 1e-31 on

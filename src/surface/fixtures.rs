@@ -77,7 +77,7 @@ pub(super) fn sphere_octant(r: f64) -> RationalSurface {
 }
 
 /// The tangent surface S = c + u·c′ of the twisted cubic c = (t, t², t³)
-/// (`MATH.md` §5): rows c and c + c′ in Bézier form, degrees (3, 1). The
+/// ([notes](crate::math) §5): rows c and c + c′ in Bézier form, degrees (3, 1). The
 /// row u = 0 is its line of regression (singular).
 pub(super) fn tangent_surface() -> RationalSurface {
     let p = |x: f64, y: f64, z: f64| DVec4::new(x, y, z, 1.0);

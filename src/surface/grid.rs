@@ -38,7 +38,7 @@ impl RationalSurface {
     /// X(t, u) = (1 − λ)·A(t) + λ·B(t),   λ = (u − u_k)/(u_{k+1} − u_k)
     /// ```
     ///
-    /// of the two column values A, B (`MATH.md` §4: the generator is the
+    /// of the two column values A, B ([notes](crate::math) §4: the generator is the
     /// line A(t)B(t)). Sorted `us` change span least often, but any order
     /// is correct. The output equals [`RationalSurface::grid_pointwise_into`]
     /// bit for bit. Errors (before writing anything) on a length mismatch or

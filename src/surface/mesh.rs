@@ -93,7 +93,7 @@ impl RationalSurface {
     ///
     /// counter-clockwise about `S_t × S_u`, so every cell edge at fixed t is a
     /// segment of a u-line — for a (2m − 2, 1) developable a generator
-    /// (`MATH.md` §4) — and the mesh follows the rulings. 2·nt·nu triangles.
+    /// ([notes](crate::math) §4) — and the mesh follows the rulings. 2·nt·nu triangles.
     /// Errors for nt = 0 or nu = 0 ([`Error::Count`]), for a grid beyond
     /// `u32` indices or memory ([`Error::MeshTooLarge`]), and when a sample
     /// lies at infinity ([`Error::Degenerate`]).

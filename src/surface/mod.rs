@@ -1,5 +1,5 @@
 //! Rational tensor-product B-spline surfaces: the point form of a
-//! developable ([Pottmann & Farin 1995], §5, eq. 12; `MATH.md` §4).
+//! developable ([Pottmann & Farin 1995], §5, eq. 12; [notes](crate::math) §4).
 //!
 //! A developable given as a curve of planes converts to a rational
 //! (2m − 2, 1) Bézier or B-spline surface whose u = const lines are the
@@ -13,7 +13,7 @@
 //!   per t and only blends along the generators;
 //! * a triangle [`Mesh`] along the generators, written as OBJ;
 //! * the scale-free developability defect of a ruled surface given by two
-//!   rows, [`developability_defect`] (`MATH.md` §4: det[A, A′, B, B′] ≡ 0).
+//!   rows, [`developability_defect`] ([notes](crate::math) §4: det[A, A′, B, B′] ≡ 0).
 //!
 //! Everything is evaluated by the crate's de Boor kernels on the
 //! homogeneous vectors, first along t (per control column), then along u;

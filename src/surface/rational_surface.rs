@@ -10,7 +10,7 @@ use crate::projective::DEPENDENCE_TOLERANCE;
 use crate::{Error, KnotVector, Point, RationalBSpline};
 
 /// A rational tensor-product B-spline surface of degree p in t and q in u
-/// ([Pottmann & Farin 1995], §5, eq. 12; `MATH.md` §4),
+/// ([Pottmann & Farin 1995], §5, eq. 12; [notes](crate::math) §4),
 ///
 /// ```text
 /// X(t, u) = Σᵢ Σⱼ Nᵢᵖ(t)·Nⱼ^q(u)·Pᵢⱼ,   S(t, u) = (X₁, X₂, X₃)/X₄,
@@ -18,7 +18,7 @@ use crate::{Error, KnotVector, Point, RationalBSpline};
 /// ```
 ///
 /// with homogeneous control points Pᵢⱼ = (w·x, w·y, w·z, w) (weight last,
-/// `MATH.md` §1; any sign, w = 0 a point at infinity) over two validated
+/// [notes](crate::math) §1; any sign, w = 0 a point at infinity) over two validated
 /// [`KnotVector`]s, clamped or not. A rational Bézier patch of degrees
 /// (p, q) is the special case of the knot vectors [`KnotVector::bezier`];
 /// a developable from [`DualBezier`](crate::DualBezier) conversion is a
