@@ -30,7 +30,10 @@
 //!   reference planes, exactly and without the line of regression; the
 //!   surface evaluates points, partial derivatives, normals and curvatures,
 //!   tessellates to a [`Mesh`] (OBJ), and [`developability_defect`] checks
-//!   any rational ruled surface.
+//!   any rational ruled surface; [`RationalSurface::from_weighted`] reads
+//!   the Cartesian points and weights of a file, and
+//!   [`RationalSurface::contact_along`] measures the G⁰/G¹ contact of two
+//!   patches along an [`Edge`].
 //! * Feature `serde`: validated Serialize/Deserialize for the public types.
 //!
 //! Conventions (`MATH.md` §1): homogeneous vectors put the weight **last**,
@@ -84,4 +87,6 @@ pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
     projective_distance, wedge,
 };
-pub use surface::{CartesianPartials, Mesh, RationalSurface, developability_defect};
+pub use surface::{
+    CartesianPartials, Edge, EdgeContact, Mesh, RationalSurface, developability_defect,
+};

@@ -115,11 +115,16 @@ fn defect_at(a: &RationalBSpline<Point>, b: &RationalBSpline<Point>, t: f64) -> 
 }
 
 impl RationalSurface {
-    /// The developability defect of a surface of u-degree 1: the largest
-    /// [`developability_defect`] of consecutive control columns j, j + 1
-    /// (each pair spans one ruled strip; for a (2m − 2, 1) Bézier
+    /// The developability defect of a ruled surface. For u-degree 1: the
+    /// largest [`developability_defect`] of consecutive control columns
+    /// j, j + 1 (each pair spans one ruled strip; for a (2m − 2, 1) Bézier
     /// developable the only pair is the paper's two rows, eq. 12, the
-    /// sections with α and β). Errors ([`Error::Degree`]) unless q = 1.
+    /// sections with α and β). For degrees (1, p), p > 1 (generators along
+    /// t): the same figure of [`RationalSurface::transposed`], i.e. of
+    /// consecutive rows i, i + 1. A (1, 1) surface is checked along u.
+    /// Errors ([`Error::Degree`], `found` = min(p, q)) for a surface of
+    /// degree 1 in neither parameter. See also
+    /// [`RationalSurface::is_developable`].
     ///
     /// ```
     /// use developable::RationalSurface;
@@ -131,14 +136,19 @@ impl RationalSurface {
     /// let p = |x: f64, y: f64| DVec4::new(x, y, x * y, 1.0);
     /// let saddle = RationalSurface::from_bezier_net(vec![vec![p(0., 0.), p(0., 1.)], vec![p(1., 0.), p(1., 1.)]]).unwrap();
     /// assert!(saddle.developability_defect().unwrap() > 0.4);
+    /// // Ruled in t, degrees (1, 2): checked along t.
+    /// assert!(cylinder.transposed().developability_defect().unwrap() < 1e-14);
     /// ```
     pub fn developability_defect(&self) -> Result<f64, Error> {
-        let q = self.knots_u.degree();
+        let (p, q) = self.degrees();
         if q != 1 {
+            if p == 1 {
+                return self.transposed().developability_defect();
+            }
             return Err(Error::Degree {
                 min: 1,
                 max: 1,
-                found: q,
+                found: p.min(q),
             });
         }
         let mut worst = 0.0_f64;

@@ -13,7 +13,14 @@
 //!   per t and only blends along the generators;
 //! * a triangle [`Mesh`] along the generators, written as OBJ;
 //! * the scale-free developability defect of a ruled surface given by two
-//!   rows, [`developability_defect`] (`MATH.md` §4: det[A, A′, B, B′] ≡ 0).
+//!   rows, [`developability_defect`] (`MATH.md` §4: det[A, A′, B, B′] ≡ 0),
+//!   and the test [`RationalSurface::is_developable`] of a surface ruled in
+//!   either parameter ([`RationalSurface::transposed`] swaps them);
+//! * the Cartesian form of the net as files store it, points and weights
+//!   ([`RationalSurface::from_weighted`], [`RationalSurface::weights`],
+//!   [`RationalSurface::cartesian_rows`]);
+//! * the G⁰/G¹ contact of two surfaces along boundary curves,
+//!   [`RationalSurface::contact_along`] ([`Edge`], [`EdgeContact`]).
 //!
 //! Everything is evaluated by the crate's de Boor kernels on the
 //! homogeneous vectors, first along t (per control column), then along u;
@@ -21,16 +28,20 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
+mod contact;
 mod curvature;
 mod developability;
 mod grid;
 mod mesh;
 mod partials;
 mod rational_surface;
+mod transpose;
+mod weighted;
 
 #[cfg(test)]
 mod fixtures;
 
+pub use contact::{Edge, EdgeContact};
 pub use developability::developability_defect;
 pub use mesh::Mesh;
 pub use partials::CartesianPartials;
