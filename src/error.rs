@@ -307,6 +307,12 @@ pub enum Counted {
     NetRows,
     /// Control points per row of a net (the u-direction).
     NetColumns,
+    /// Rows of a grid of weights (the t-direction).
+    WeightRows,
+    /// Weights per row of a grid (the u-direction).
+    WeightColumns,
+    /// Samples along a surface edge.
+    EdgeSamples,
     /// Intervals of a tessellation in t.
     IntervalsT,
     /// Intervals of a tessellation in u.
@@ -425,6 +431,9 @@ impl fmt::Display for Counted {
             Counted::BasisFunctions => "basis functions",
             Counted::NetRows => "rows of control points (t-direction)",
             Counted::NetColumns => "control points per row (u-direction)",
+            Counted::WeightRows => "rows of weights (t-direction)",
+            Counted::WeightColumns => "weights per row (u-direction)",
+            Counted::EdgeSamples => "samples along the edge",
             Counted::IntervalsT => "tessellation intervals in t",
             Counted::IntervalsU => "tessellation intervals in u",
         })

@@ -33,7 +33,10 @@
 //!   reference planes, exactly and without the line of regression; the
 //!   surface evaluates points, partial derivatives, normals and curvatures,
 //!   tessellates to a [`Mesh`] (OBJ), and [`developability_defect`] checks
-//!   any rational ruled surface.
+//!   any rational ruled surface; [`RationalSurface::from_weighted`] reads
+//!   the Cartesian points and weights of a file, and
+//!   [`RationalSurface::contact_along`] measures the G⁰/G¹ contact of two
+//!   patches along an [`Edge`].
 //! * Feature `serde`: validated Serialize/Deserialize for the public types.
 //!
 //! Conventions ([notes](crate::math) §1): homogeneous vectors put the weight **last**,
@@ -100,7 +103,9 @@ pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
     projective_distance, wedge, wedge_homogeneous,
 };
-pub use surface::{CartesianPartials, Mesh, RationalSurface, developability_defect};
+pub use surface::{
+    CartesianPartials, Edge, EdgeContact, Mesh, RationalSurface, developability_defect,
+};
 
 /// Everything a program that uses the crate needs in scope: the types, and
 /// the traits whose methods they carry ([`RationalCurve`], [`PointCurve`],
@@ -116,8 +121,8 @@ pub use surface::{CartesianPartials, Mesh, RationalSurface, developability_defec
 pub mod prelude {
     pub use crate::{
         BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
-        DualBSpline, DualBezier, Element, Error, FrameChoice, KnotVector, Line, Mesh, Orientation,
-        Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity,
+        DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, KnotVector, Line, Mesh,
+        Orientation, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity,
         RationalBSpline, RationalBezier, RationalCurve, RationalSurface, developability_defect,
         geometric_continuity, orient_planes, wedge,
     };
