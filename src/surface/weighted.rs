@@ -428,7 +428,7 @@ mod tests {
         ));
         assert!(matches!(
             RationalSurface::from_weighted_bezier(&vec![vec![]; 2], &vec![vec![]; 2]),
-            Err(Error::Count { .. })
+            Err(Error::TooFew { .. })
         ));
         assert!(matches!(
             RationalSurface::from_weighted_bezier(&points[..1], &weights[..1]),
