@@ -259,14 +259,14 @@ fn cuspidal_in<C: CurveForm<Element = Plane>>(
 }
 
 /// Whether the point R lies strictly inside the segment of its generator
-/// between A ∈ α and B ∈ β (all on one line): with Â = A/w_A, B̂ = B/w_B,
+/// between A ∈ α and B ∈ β (all on one line): with Â = A/`w_A`, B̂ = B/`w_B`,
 /// R̂ = (1 − u)·Â + u·B̂ has u = α·R̂/α·B̂ and 1 − u = β·R̂/β·Â, so
 ///
 /// ```text
 /// 0 < u < 1   ⇔   (α·R)(β·R)(α·B)(β·A)·w_A·w_B > 0
 /// ```
 ///
-/// (the squares w_R² and the two weights' squares dropped). Each factor
+/// (the squares `w_R`² and the two weights' squares dropped). Each factor
 /// counts as zero below 1e-12 of its scale (then: not inside).
 fn inside([r, a, b]: [DVec4; 3], alpha: DVec4, beta: DVec4) -> bool {
     let sign = |x: f64, scale: f64| {

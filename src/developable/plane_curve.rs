@@ -357,7 +357,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
 
 /// Names a section plane that contains the first or last generator (a
 /// zero Bézier point at an end) instead of reporting a zero vector.
-fn section_error<C: PlaneCurve + ?Sized>(curve: &C, e: Error) -> Error {
+fn section_error<C: PlaneCurve>(curve: &C, e: Error) -> Error {
     let (start, end) = curve.domain();
     let m = curve.degree();
     // Control vectors of the section: 2m − 1, plus m − 1 + μ per interior knot.

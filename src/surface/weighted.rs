@@ -34,7 +34,7 @@ impl RationalSurface {
     ///   homogeneous vector (0·p, 0) is the zero vector).
     ///
     /// ```
-    /// use developable::{Error, KnotVector, RationalSurface};
+    /// use developable::{Error, Index, KnotVector, RationalSurface};
     /// use glam::DVec3;
     /// // A quarter of the cylinder x² + y² = 4, 0 ≤ z ≤ 3, as a file stores it:
     /// // the quarter circle's corner point (2, 2) carries the weight √½.
