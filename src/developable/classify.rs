@@ -215,11 +215,7 @@ pub(crate) fn classify_scaled(control: &[DVec4], tol: f64, size: Option<f64>) ->
 }
 
 /// Classification of any curve of planes (see [`PlaneCurve::classify`]).
-pub(crate) fn classify<C: PlaneCurve>(
-    curve: &C,
-    tol: f64,
-    size: Option<f64>,
-) -> Classification {
+pub(crate) fn classify<C: PlaneCurve>(curve: &C, tol: f64, size: Option<f64>) -> Classification {
     classify_scaled(curve.control_vectors(), tol, size)
 }
 

@@ -6,9 +6,7 @@
 
 use glam::DVec4;
 
-use super::products::{
-    Piece, check_generator_jumps, join_spans_raw, regression_vectors, section_vectors,
-};
+use super::products::{Piece, regression_vectors, tangent_wedge_raw};
 use crate::curve::{bernstein_roots, bezier_value};
 use crate::error::ReferencePlane;
 use crate::projective::wedge_vectors;
@@ -158,20 +156,11 @@ pub(crate) fn convert<C: CurveForm<Element = Plane>>(
     beta: Plane,
     options: &Conversion,
 ) -> Result<RationalSurface, Error> {
-    let m = curve.degree();
-    check_inputs(m, alpha, beta, options.ratio)?;
-    check_generator_jumps(curve)?;
-    let join = |g: Plane| {
-        let g = g.homogeneous();
-        join_spans_raw(
-            curve,
-            2 * m - 2,
-            |mu| m - 1 + mu,
-            1,
-            |b| section_vectors(b, g),
-        )
-    };
-    let (a, b) = (join(alpha)?, join(beta)?);
+    check_inputs(curve.degree(), alpha, beta, options.ratio)?;
+    let (a, b) = (
+        tangent_wedge_raw(curve, alpha.homogeneous())?,
+        tangent_wedge_raw(curve, beta.homogeneous())?,
+    );
     if !options.allow_cuspidal_edge
         && let Some(&(start, end)) = cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces).first()
     {
@@ -296,19 +285,10 @@ pub(crate) fn cuspidal_intervals<C: CurveForm<Element = Plane>>(
     alpha: Plane,
     beta: Plane,
 ) -> Result<Vec<(f64, f64)>, Error> {
-    let m = curve.degree();
-    check_inputs(m, alpha, beta, 1.0)?;
-    check_generator_jumps(curve)?;
-    let join = |g: Plane| {
-        let g = g.homogeneous();
-        join_spans_raw(
-            curve,
-            2 * m - 2,
-            |mu| m - 1 + mu,
-            1,
-            |b| section_vectors(b, g),
-        )
-    };
-    let (a, b) = (join(alpha)?, join(beta)?);
+    check_inputs(curve.degree(), alpha, beta, 1.0)?;
+    let (a, b) = (
+        tangent_wedge_raw(curve, alpha.homogeneous())?,
+        tangent_wedge_raw(curve, beta.homogeneous())?,
+    );
     Ok(cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces))
 }

@@ -167,20 +167,6 @@ pub(crate) fn join_spans_raw<C: CurveForm>(
     })
 }
 
-/// [`join_spans_raw`] validated as a curve of the same form over the dual
-/// kind, with positive weights preferred.
-pub(crate) fn join_spans<C: CurveForm>(
-    curve: &C,
-    degree: usize,
-    multiplicity: impl Fn(usize) -> usize,
-    power: i32,
-    piece: impl Fn(&[DVec4]) -> Vec<DVec4>,
-) -> Result<C::With<Dual<C>>, Error> {
-    let mut joined = join_spans_raw(curve, degree, multiplicity, power, piece)?;
-    prefer_positive_weights(&mut joined.control);
-    C::assemble(joined.knots, joined.control)
-}
-
 /// The kind dual to a curve's elements.
 pub(crate) type Dual<C> = <<C as RationalCurve>::Element as Element>::Dual;
 
@@ -207,16 +193,26 @@ pub(crate) fn tangent_wedge<C: CurveForm>(
     curve: &C,
     gamma: C::Element,
 ) -> Result<C::With<Dual<C>>, Error> {
+    let mut joined = tangent_wedge_raw(curve, gamma.vector())?;
+    prefer_positive_weights(&mut joined.control);
+    C::assemble(joined.knots, joined.control)
+}
+
+/// [`tangent_wedge`] before validation, with γ as a raw vector (its scale
+/// sets the ratio of the two rows of a conversion).
+pub(crate) fn tangent_wedge_raw<C: CurveForm>(
+    curve: &C,
+    gamma: DVec4,
+) -> Result<JoinedSpans, Error> {
     let m = curve.degree();
     check_product_degree(m, 2, 2)?;
     check_generator_jumps(curve)?;
-    let g = gamma.vector();
-    join_spans(
+    join_spans_raw(
         curve,
         2 * m - 2,
         |mu| m - 1 + mu,
         1,
-        |b| section_vectors(b, g),
+        |b| section_vectors(b, gamma),
     )
 }
 
@@ -238,5 +234,7 @@ pub(crate) fn osculating_wedge<C: CurveForm>(curve: &C) -> Result<C::With<Dual<C
             });
         }
     }
-    join_spans(curve, 3 * m - 6, |mu| 2 * m - 4 + mu, 3, regression_vectors)
+    let mut joined = join_spans_raw(curve, 3 * m - 6, |mu| 2 * m - 4 + mu, 3, regression_vectors)?;
+    prefer_positive_weights(&mut joined.control);
+    C::assemble(joined.knots, joined.control)
 }
