@@ -292,3 +292,113 @@ pub(crate) fn cuspidal_intervals<C: CurveForm<Element = Plane>>(
     );
     Ok(cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces))
 }
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec4;
+
+    use super::*;
+    use crate::{DualBSpline, DualBezier, PlaneCurve};
+
+    /// The osculating planes of the twisted cubic (t, t², t³), t ∈ [0, 1]:
+    /// its point of regression at t is (t, t², t³), at x = t.
+    fn twisted_cubic() -> DualBezier {
+        DualBezier::try_new(vec![
+            DVec4::new(0.0, 0.0, -1.0, 0.0),
+            DVec4::new(0.0, 1.0, -1.0, 0.0),
+            DVec4::new(-1.0, 2.0, -1.0, 0.0),
+            DVec4::new(-3.0, 3.0, -1.0, 1.0),
+        ])
+        .unwrap()
+    }
+
+    fn x_plane(x: f64) -> Plane {
+        Plane::from_equation(1.0, 0.0, 0.0, -x).unwrap()
+    }
+
+    #[test]
+    fn cuspidal_intervals_of_the_tangent_surface_of_the_twisted_cubic() {
+        let u = twisted_cubic();
+        // Every generator crosses x = t between x = −1 and x = 2.
+        assert_eq!(
+            u.cuspidal_intervals(x_plane(-1.0), x_plane(2.0)).unwrap(),
+            [(0.0, 1.0)]
+        );
+        // Beyond x = 1 on both planes: one sheet, no edge.
+        assert!(
+            u.cuspidal_intervals(x_plane(1.2), x_plane(2.0))
+                .unwrap()
+                .is_empty()
+        );
+        assert!(u.to_tensor_product(x_plane(1.2), x_plane(2.0)).is_ok());
+        // Between x = 0.5 and x = 2 the edge is inside for t ∈ (0.5, 1].
+        let i = u.cuspidal_intervals(x_plane(0.5), x_plane(2.0)).unwrap();
+        assert_eq!(i.len(), 1);
+        assert!((i[0].0 - 0.5).abs() < 1e-12 && i[0].1 == 1.0, "{i:?}");
+        // The same as a B-spline, split at t = 0.25: the intervals join.
+        let b = DualBSpline::from_bezier(&u).insert_knot(0.25).unwrap();
+        let j = b.cuspidal_intervals(x_plane(-1.0), x_plane(2.0)).unwrap();
+        assert_eq!(j, [(0.0, 1.0)]);
+        // The conversion refuses it by default and names the interval.
+        assert_eq!(
+            u.to_tensor_product(x_plane(0.5), x_plane(2.0)).unwrap_err(),
+            Error::CuspidalEdge {
+                start: i[0].0,
+                end: 1.0
+            }
+        );
+        let folded = Conversion {
+            allow_cuspidal_edge: true,
+            ..Conversion::default()
+        };
+        assert!(
+            u.to_tensor_product_with(x_plane(0.5), x_plane(2.0), &folded)
+                .is_ok()
+        );
+    }
+
+    #[test]
+    fn a_cone_has_an_edge_in_the_patch_only_across_its_vertex() {
+        // Tangent planes of x² + y² = z² (vertex at the origin).
+        let cone = DualBezier::try_new(vec![
+            DVec4::new(1.0, 0.0, -1.0, 0.0),
+            DVec4::new(0.0, 1.0, 0.0, 0.0),
+            DVec4::new(-1.0, 0.0, -1.0, 0.0),
+        ])
+        .unwrap();
+        let z = |c: f64| Plane::from_equation(0.0, 0.0, 1.0, -c).unwrap();
+        assert!(cone.cuspidal_intervals(z(1.0), z(2.0)).unwrap().is_empty());
+        assert_eq!(
+            cone.cuspidal_intervals(z(-1.0), z(2.0)).unwrap(),
+            [(0.0, 1.0)]
+        );
+        // A cylinder's edge is at infinity: never in a finite patch.
+        let cylinder = DualBezier::try_new(vec![
+            DVec4::new(1.0, 0.0, 0.0, -1.0),
+            DVec4::new(1.0, 1.0, 0.0, -1.0),
+            DVec4::new(0.0, 1.0, 0.0, -1.0),
+        ])
+        .unwrap();
+        assert!(
+            cylinder
+                .cuspidal_intervals(z(-1.0), z(2.0))
+                .unwrap()
+                .is_empty()
+        );
+    }
+
+    #[test]
+    fn equal_control_planes_name_the_undefined_generator() {
+        let p = DVec4::new(1.0, 0.0, 0.2, -1.0);
+        let u = DualBezier::try_new(vec![p, 2.0 * p, DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
+        let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
+        assert!(matches!(
+            u.to_tensor_product(Plane::XY, beta),
+            Err(Error::Degenerate {
+                what: crate::Undefined::Generator,
+                t: 0.0,
+                u: None
+            })
+        ));
+    }
+}

@@ -191,7 +191,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// assert!(Plane::XY.contains(x) && u.generator(0.3).unwrap().contains(x));
     /// ```
     fn section(&self, gamma: Plane) -> Result<Self::With<Point>, Error> {
-        super::products::tangent_wedge(self, gamma).map_err(|e| section_error(self, e))
+        super::products::tangent_wedge(self, gamma)
     }
 
     /// The dual form of the section with γ (the intersection property):
@@ -355,29 +355,100 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     }
 }
 
-/// Names a section plane that contains the first or last generator (a
-/// zero Bézier point at an end) instead of reporting a zero vector.
-fn section_error<C: PlaneCurve>(curve: &C, e: Error) -> Error {
-    let (start, end) = curve.domain();
-    let m = curve.degree();
-    // Control vectors of the section: 2m − 1, plus m − 1 + μ per interior knot.
-    let count = 2 * m - 1
-        + curve
-            .knot_vector()
-            .distinct()
-            .iter()
-            .filter(|&&(k, _)| k > start && k < end)
-            .map(|&(_, mu)| m - 1 + mu)
-            .sum::<usize>();
-    match e {
-        Error::ZeroVector {
-            at: crate::Index::Element(i),
-        } if i == 0 || i + 1 == count => Error::ReferenceContainsGenerator {
-            t: if i == 0 { start } else { end },
-            plane: crate::ReferencePlane::Section,
-        },
-        e => e,
+impl<C: CurveForm<Element = Plane>> PlaneCurve for C {}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec4;
+
+    use super::*;
+    use crate::{DualBSpline, DualBezier, Element, KnotVector, RationalCurve, ReferencePlane};
+
+    fn cubic() -> DualBezier {
+        DualBezier::try_new(vec![
+            DVec4::new(1.0, 0.0, 0.2, -1.0),
+            DVec4::new(0.3, 1.0, 0.0, -1.0),
+            DVec4::new(-1.0, 0.1, 0.4, -1.0),
+            DVec4::new(-0.3, -1.0, 0.5, -1.2),
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn a_section_plane_through_an_end_generator_is_named() {
+        let u = cubic();
+        for (t, end) in [(0.0, 0), (1.0, 1)] {
+            // A plane through the end generator other than the tangent plane.
+            let g = u.generator(t).unwrap();
+            let (p, q) = g.points();
+            let off = crate::Point::from_cartesian(glam::DVec3::new(5.0, -3.0, 7.0)).unwrap();
+            let gamma = crate::wedge(p, q, off).unwrap();
+            let e = u.section(gamma).unwrap_err();
+            assert_eq!(
+                e,
+                Error::ReferenceContainsGenerator {
+                    t,
+                    plane: ReferencePlane::Section
+                },
+                "end {end}"
+            );
+            assert!(
+                e.to_string()
+                    .contains("section plane contains the generator")
+            );
+        }
+    }
+
+    #[test]
+    fn bezier_and_one_span_bspline_give_the_same_products() {
+        let u = cubic();
+        let b = DualBSpline::from_bezier(&u);
+        assert_eq!(b.knot_vector(), KnotVector::bezier(3).unwrap());
+        let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
+        let (s, t) = (u.section(beta).unwrap(), b.section(beta).unwrap());
+        assert_eq!(s.control_vectors(), t.control_vectors());
+        let (r, q) = (
+            u.line_of_regression().unwrap(),
+            b.line_of_regression().unwrap(),
+        );
+        assert_eq!(r.control_vectors(), q.control_vectors());
+        let (x, y) = (
+            u.to_tensor_product(Plane::XY, beta),
+            b.to_tensor_product(Plane::XY, beta),
+        );
+        match (x, y) {
+            (Ok(x), Ok(y)) => assert_eq!(x, y),
+            (Err(x), Err(y)) => assert_eq!(x, y),
+            (x, y) => panic!("{x:?} vs {y:?}"),
+        }
+    }
+
+    #[test]
+    fn generator_and_regression_point_are_the_generic_tangent_and_osculant() {
+        let u = cubic();
+        for t in [0.0, 0.3, 1.0] {
+            assert!(u.generator(t).unwrap().coincides(u.tangent(t).unwrap()));
+            assert!(
+                u.regression_point(t)
+                    .unwrap()
+                    .coincides(u.osculant(t).unwrap())
+            );
+        }
+        // A pencil has no point of regression.
+        let pencil = DualBezier::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+        assert!(matches!(
+            pencil.regression_point(0.5),
+            Err(Error::Degree { .. })
+        ));
+        // Two equal consecutive planes: no generator at t = 0.
+        let flat = DualBezier::try_new(vec![DVec4::X, DVec4::X, DVec4::Y]).unwrap();
+        assert_eq!(
+            flat.generator(0.0).unwrap_err(),
+            Error::Degenerate {
+                what: crate::Undefined::Generator,
+                t: 0.0,
+                u: None
+            }
+        );
     }
 }
-
-impl<C: CurveForm<Element = Plane>> PlaneCurve for C {}

@@ -32,7 +32,10 @@ pub trait PointCurveDevelopables: CurveForm<Element = Point> {
     ///
     /// a developable (a cone with vertex V) in the same form as the curve.
     /// Errors for m < 2, a knot of multiplicity m (the tangent jumps) and
-    /// where V lies on the first or last tangent line.
+    /// where V lies on the first or last tangent line (the dual of a section
+    /// plane through an end generator, reported as
+    /// [`Error::ReferenceContainsGenerator`] with
+    /// [`ReferencePlane::Section`](crate::ReferencePlane::Section)).
     ///
     /// ```
     /// use developable::prelude::*;
@@ -76,3 +79,75 @@ pub trait PointCurveDevelopables: CurveForm<Element = Point> {
 }
 
 impl<C: CurveForm<Element = Point>> PointCurveDevelopables for C {}
+
+#[cfg(test)]
+mod tests {
+    use glam::{DVec3, DVec4};
+
+    use super::*;
+    use crate::{
+        BSplineCurve, BezierCurve, Element, KnotVector, PlaneCurve, PointCurve, RationalCurve,
+    };
+
+    #[test]
+    fn the_projecting_cone_is_tangent_along_the_curve_and_has_its_vertex() {
+        let c = BSplineCurve::from_weighted(
+            KnotVector::clamped_uniform(3, 5).unwrap(),
+            &[
+                DVec3::ZERO,
+                DVec3::X,
+                DVec3::new(2.0, 1.0, 0.5),
+                DVec3::new(2.0, 3.0, 1.0),
+                DVec3::new(0.0, 4.0, 2.0),
+            ],
+            &[1.0, 2.0, 0.5, 1.0, 1.5],
+        )
+        .unwrap();
+        let v = Point::from_cartesian(DVec3::new(-1.0, -2.0, 5.0)).unwrap();
+        let cone = c.projecting_cone(v).unwrap();
+        assert_eq!(cone.degree(), 4);
+        for t in [0.0, 0.2, 0.5, 0.77, 1.0] {
+            let plane: Plane = cone.eval(t).unwrap();
+            assert!(plane.contains(v), "t = {t}");
+            assert!(c.tangent_line(t).unwrap().lies_in(plane), "t = {t}");
+            assert!(cone.regression_point(t).unwrap().coincides(v), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn the_osculating_developable_has_the_curve_as_line_of_regression() {
+        // A rational cubic space curve (weights ≠ 1).
+        let c = BezierCurve::from_weighted(
+            &[
+                DVec3::ZERO,
+                DVec3::new(1.0, 0.0, 0.0),
+                DVec3::new(1.0, 1.0, 0.0),
+                DVec3::new(1.0, 1.0, 1.0),
+            ],
+            &[1.0, 0.7, 1.3, 1.0],
+        )
+        .unwrap();
+        let u = c.osculating_developable().unwrap();
+        assert_eq!(u.degree(), 3);
+        for t in [0.0, 0.4, 1.0] {
+            assert!(u.regression_point(t).unwrap().coincides(c.eval(t).unwrap()));
+            assert!(
+                u.generator(t)
+                    .unwrap()
+                    .coincides(c.tangent_line(t).unwrap())
+            );
+            assert!(u.eval(t).unwrap().coincides(c.osculating_plane(t).unwrap()));
+        }
+        // A conic is planar: degree 2 has no osculating developable.
+        let conic = BezierCurve::try_new(vec![
+            DVec4::W,
+            DVec4::new(1.0, 0.0, 0.0, 1.0),
+            DVec4::new(1.0, 1.0, 0.0, 1.0),
+        ])
+        .unwrap();
+        assert!(matches!(
+            conic.osculating_developable(),
+            Err(Error::Degree { .. })
+        ));
+    }
+}

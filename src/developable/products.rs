@@ -26,7 +26,7 @@ pub(crate) fn check_product_degree(m: usize, k: usize, c: usize) -> Result<(), E
 }
 
 use crate::curve::binomial;
-use crate::projective::wedge_vectors;
+use crate::projective::{rescaled, wedge_vectors};
 
 /// The Bézier points of a planar section C(t) = `U_l`(t) ∧ `U_r`(t) ∧ γ of a
 /// dual Bézier curve of degree m (eq. 9–11):
@@ -193,9 +193,33 @@ pub(crate) fn tangent_wedge<C: CurveForm>(
     curve: &C,
     gamma: C::Element,
 ) -> Result<C::With<Dual<C>>, Error> {
+    check_end_incidence(curve, gamma.vector())?;
     let mut joined = tangent_wedge_raw(curve, gamma.vector())?;
     prefer_positive_weights(&mut joined.control);
     C::assemble(joined.knots, joined.control)
+}
+
+/// Errors where γ contains the first or last tangent element C ∧ C′ (a
+/// section plane through an end generator; dually, a vertex on an end
+/// tangent line): the product's end vector vanishes there. Scale-free:
+/// |A ∧ B ∧ γ| ≤ τ·‖A‖‖B‖‖γ‖ for the penultimate vectors A, B (each
+/// rescaled), τ = [`DEPENDENCE_TOLERANCE`](crate::DEPENDENCE_TOLERANCE).
+fn check_end_incidence<C: CurveForm>(curve: &C, gamma: DVec4) -> Result<(), Error> {
+    let (start, end) = curve.domain();
+    let g = rescaled(gamma);
+    for t in [start, end] {
+        curve.tangent(t)?;
+        let [a, b] = curve.penultimate(t)?;
+        let (a, b) = (rescaled(a), rescaled(b));
+        let w = wedge_vectors(a, b, g);
+        if w.length() <= crate::DEPENDENCE_TOLERANCE * a.length() * b.length() * g.length() {
+            return Err(Error::ReferenceContainsGenerator {
+                t,
+                plane: crate::ReferencePlane::Section,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// [`tangent_wedge`] before validation, with γ as a raw vector (its scale
