@@ -22,9 +22,9 @@ fn bezier() -> BezierCurve {
 }
 
 fn bspline() -> BSplineCurve {
-    let knots = KnotVector::try_new(
-        vec![0.0, 0.0, 0.0, 0.0, 0.2, 0.35, 0.5, 0.8, 1.0, 1.0, 1.0, 1.0],
+    let knots = KnotVector::new(
         3,
+        vec![0.0, 0.0, 0.0, 0.0, 0.2, 0.35, 0.5, 0.8, 1.0, 1.0, 1.0, 1.0],
     )
     .expect("valid knots");
     let points: Vec<DVec3> = (0..8)

@@ -11,7 +11,7 @@ use developable::{DualBSpline, DualBezier, KnotVector, Plane, PlaneCurve};
 use glam::DVec4;
 
 fn dual_cubic() -> DualBezier {
-    DualBezier::try_new(vec![
+    DualBezier::new(vec![
         DVec4::new(1.0, 0.0, 0.2, -1.0),
         DVec4::new(0.3, 1.0, 0.0, -1.0),
         DVec4::new(-1.0, 0.1, 0.4, -1.0),
@@ -21,9 +21,9 @@ fn dual_cubic() -> DualBezier {
 }
 
 fn dual_bspline() -> DualBSpline {
-    let knots = KnotVector::try_new(
-        vec![0.0, 0.0, 0.0, 0.0, 0.2, 0.35, 0.5, 0.8, 1.0, 1.0, 1.0, 1.0],
+    let knots = KnotVector::new(
         3,
+        vec![0.0, 0.0, 0.0, 0.0, 0.2, 0.35, 0.5, 0.8, 1.0, 1.0, 1.0, 1.0],
     )
     .expect("valid knots");
     let planes = (0..8)
@@ -32,7 +32,7 @@ fn dual_bspline() -> DualBSpline {
             DVec4::new(a.cos(), a.sin(), 0.4 + 0.05 * i as f64, -1.0 - 0.1 * a)
         })
         .collect();
-    DualBSpline::try_new(knots, planes).expect("valid dual curve")
+    DualBSpline::new(knots, planes).expect("valid dual curve")
 }
 
 fn bench_developable(c: &mut Criterion) {

@@ -83,8 +83,7 @@ fn planes(v: &[[f64; 4]], what: &str) -> Result<Vec<Plane>, String> {
     v.iter()
         .enumerate()
         .map(|(i, p)| {
-            Plane::try_from_homogeneous(DVec4::from_array(*p))
-                .map_err(|e| format!("{what} {i}: {e}"))
+            Plane::from_homogeneous(DVec4::from_array(*p)).map_err(|e| format!("{what} {i}: {e}"))
         })
         .collect()
 }
@@ -111,7 +110,7 @@ fn build(d: &DevelopableInput) -> Result<DualBSpline, String> {
             }
             KnotVector::bezier(d.degree).map_err(e)?
         }
-        Some(knots) => KnotVector::try_new(knots.clone(), d.degree).map_err(e)?,
+        Some(knots) => KnotVector::new(d.degree, knots.clone()).map_err(e)?,
     };
     match frames {
         Some(f) => DualBSpline::from_frames(knots, &control, &f),

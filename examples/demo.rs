@@ -103,7 +103,7 @@ fn main() -> Result<(), Error> {
 
     println!("3. its osculating planes t³ − 3t²x + 3ty − z = 0 as a dual cubic");
     // V(t) = (−3t², 3t, −1, t³) in Bernstein form.
-    let dual = DualBezier::try_new(vec![
+    let dual = DualBezier::new(vec![
         DVec4::new(0.0, 0.0, -1.0, 0.0),
         DVec4::new(0.0, 1.0, -1.0, 0.0),
         DVec4::new(-1.0, 2.0, -1.0, 0.0),
@@ -130,9 +130,9 @@ fn main() -> Result<(), Error> {
     r.check("generators off the tangents of c (count)", gen_err, 0.0);
 
     println!("4. a dual B-spline developable (degree 3, 7 control planes)");
-    let knots = KnotVector::try_new(
-        vec![0.0, 0.0, 0.0, 0.0, 0.3, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0],
+    let knots = KnotVector::new(
         3,
+        vec![0.0, 0.0, 0.0, 0.0, 0.3, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0],
     )?;
     let planes: Vec<DVec4> = (0..7)
         .map(|i| {
@@ -140,10 +140,10 @@ fn main() -> Result<(), Error> {
             DVec4::new(a.cos(), a.sin(), 0.4 + 0.1 * i as f64, -1.0 - 0.2 * a)
         })
         .collect();
-    let u = DualBSpline::try_new(knots, planes)?;
+    let u = DualBSpline::new(knots, planes)?;
     let refined = u.refine(&[0.1, 0.5, 0.75, 0.75])?;
     let elevated = u.elevated()?;
-    let m = Projectivity::try_new(DMat4::from_cols(
+    let m = Projectivity::new(DMat4::from_cols(
         DVec4::new(1.0, 0.1, 0.0, 0.05),
         DVec4::new(0.0, 1.0, 0.2, 0.0),
         DVec4::new(0.3, 0.0, 1.0, 0.1),
@@ -292,7 +292,7 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     let w = std::f64::consts::FRAC_1_SQRT_2;
     let radius = 1.5;
     // Tangent surface of the twisted cubic: its osculating planes, a dual cubic.
-    let tangent = DualBezier::try_new(vec![
+    let tangent = DualBezier::new(vec![
         DVec4::new(0.0, 0.0, -1.0, 0.0),
         DVec4::new(0.0, 1.0, -1.0, 0.0),
         DVec4::new(-1.0, 2.0, -1.0, 0.0),
@@ -300,7 +300,7 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     ])?;
     // Cone x² + y² = z²: tangent planes (cos θ, sin θ, −1, 0), θ ∈ [0, π/2],
     // the dual of a quarter circle (weights 1, 1/√2, 1).
-    let cone = DualBezier::try_new(vec![
+    let cone = DualBezier::new(vec![
         DVec4::new(1.0, 0.0, -1.0, 0.0),
         DVec4::new(w, w, -w, 0.0),
         DVec4::new(0.0, 1.0, -1.0, 0.0),
@@ -313,8 +313,8 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
             DVec4::new(0.0, 1.0, 0.0, -radius),
         ]
     };
-    let cylinder = DualBezier::try_new(cylinder_planes(0.0))?;
-    let perturbed = DualBezier::try_new(cylinder_planes(1e-9))?;
+    let cylinder = DualBezier::new(cylinder_planes(0.0))?;
+    let perturbed = DualBezier::new(cylinder_planes(1e-9))?;
     // Between x = −1 and x = 2 every generator of the tangent surface
     // passes its point of regression (x = t ∈ [0, 1]): the patch contains
     // the cuspidal edge, where the surface folds. The conversion refuses it

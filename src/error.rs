@@ -13,7 +13,7 @@ use std::fmt;
 ///
 /// ```
 /// use developable::{Error, KnotVector};
-/// let err = KnotVector::try_new(vec![0.0, 1.0, 0.5, 2.0], 1).unwrap_err();
+/// let err = KnotVector::new(1, vec![0.0, 1.0, 0.5, 2.0]).unwrap_err();
 /// assert_eq!(err, Error::KnotsDecreasing { index: 2, previous: 1.0, value: 0.5 });
 /// assert!(err.to_string().contains("decrease"));
 /// ```

@@ -49,7 +49,7 @@
 //!
 //! // A dual quadratic: three tangent planes of the cone x² + y² = z²
 //! // (vertex at the origin) as control planes.
-//! let u = DualBezier::try_new(vec![
+//! let u = DualBezier::new(vec![
 //!     DVec4::new(1.0, 0.0, -1.0, 0.0),
 //!     DVec4::new(0.0, 1.0, 0.0, 0.0),
 //!     DVec4::new(-1.0, 0.0, -1.0, 0.0),
@@ -115,7 +115,7 @@ pub use surface::{
 /// ```
 /// use developable::prelude::*;
 /// use glam::DVec4;
-/// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+/// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
 /// assert!(u.generator(0.5).unwrap().lies_in(u.tangent_plane(0.5).unwrap()));
 /// ```
 pub mod prelude {

@@ -53,10 +53,10 @@ fn knots_close(a: &KnotVector, b: &KnotVector, close: impl Fn(f64, f64) -> bool)
 /// use developable::KnotVector;
 /// let k = KnotVector::clamped_uniform(2, 5).unwrap(); // interior knots 1/3, 2/3
 /// let third = 1.0 / 3.0;
-/// let l = KnotVector::try_new(vec![0., 0., 0., third, 1.0 - third, 1., 1., 1.], 2).unwrap();
+/// let l = KnotVector::new(2, vec![0., 0., 0., third, 1.0 - third, 1., 1., 1.]).unwrap();
 /// assert_abs_diff_eq!(k, l);
 /// // The same knots for another degree are another vector.
-/// assert_abs_diff_ne!(k, KnotVector::try_new(vec![0., 0., third, 1.0 - third, 1., 1.], 1).unwrap());
+/// assert_abs_diff_ne!(k, KnotVector::new(1, vec![0., 0., third, 1.0 - third, 1., 1.]).unwrap());
 /// ```
 impl AbsDiffEq for KnotVector {
     type Epsilon = f64;
@@ -78,8 +78,8 @@ impl AbsDiffEq for KnotVector {
 /// ```
 /// use approx::assert_relative_eq;
 /// use developable::KnotVector;
-/// let k = KnotVector::try_new(vec![0., 0., 1e6, 2e6, 2e6], 1).unwrap();
-/// let l = KnotVector::try_new(vec![0., 0., 1e6 + 1e-4, 2e6, 2e6], 1).unwrap();
+/// let k = KnotVector::new(1, vec![0., 0., 1e6, 2e6, 2e6]).unwrap();
+/// let l = KnotVector::new(1, vec![0., 0., 1e6 + 1e-4, 2e6, 2e6]).unwrap();
 /// assert_relative_eq!(k, l, max_relative = 1e-9);
 /// assert_eq!(k.domain(), l.domain());
 /// ```
@@ -174,12 +174,12 @@ impl<E: Element> AbsDiffEq for RationalBezier<E> {
 /// use approx::assert_relative_eq;
 /// use developable::{DualBezier, Plane, PlaneCurve, RationalCurve};
 /// use glam::DVec4;
-/// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, -1.0, 0.0), DVec4::Y,
+/// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, -1.0, 0.0), DVec4::Y,
 ///     DVec4::new(-1.0, 0.0, -1.0, 0.0)]).unwrap();
 /// // The reversed curve reversed is the curve.
 /// assert_relative_eq!(u.reversed().reversed(), u);
 /// // Doubling the control planes keeps the developable and its point of regression.
-/// let v = DualBezier::try_new(u.control_vectors().iter().map(|d| 2.0 * *d).collect()).unwrap();
+/// let v = DualBezier::new(u.control_vectors().iter().map(|d| 2.0 * *d).collect()).unwrap();
 /// assert_relative_eq!(u, v);
 /// assert_relative_eq!(u.regression_point(0.4).unwrap(), v.regression_point(0.4).unwrap());
 /// ```
@@ -206,8 +206,8 @@ impl<E: Element> RelativeEq for RationalBezier<E> {
 /// use approx::{assert_ulps_eq, assert_ulps_ne};
 /// use developable::{Point, RationalBezier, RationalCurve};
 /// use glam::DVec4;
-/// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
-/// let d = RationalBezier::<Point>::try_new(vec![DVec4::new(0.0, 0.0, 0.0, 2.0),
+/// let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
+/// let d = RationalBezier::<Point>::new(vec![DVec4::new(0.0, 0.0, 0.0, 2.0),
 ///     DVec4::new(2.0, 0.0, 0.0, 4.0)]).unwrap();
 /// assert_ulps_eq!(c, d);
 /// // Same control points, traversed backwards: another parameterization.
@@ -307,11 +307,11 @@ impl<E: Element> RelativeEq for RationalBSpline<E> {
 /// use developable::{DualBSpline, KnotVector, Plane};
 /// let planes = [Plane::XY, Plane::YZ, Plane::ZX];
 /// let u = DualBSpline::from_elements(KnotVector::clamped_uniform(1, 3).unwrap(), &planes).unwrap();
-/// let v = DualBSpline::from_elements(KnotVector::try_new(vec![0., 0., 0.5, 1., 1.], 1).unwrap(),
+/// let v = DualBSpline::from_elements(KnotVector::new(1, vec![0., 0., 0.5, 1., 1.]).unwrap(),
 ///     &planes).unwrap();
 /// assert_ulps_eq!(u, v);
 /// // Moving the interior knot reparameterizes: another curve.
-/// let w = DualBSpline::from_elements(KnotVector::try_new(vec![0., 0., 0.25, 1., 1.], 1).unwrap(),
+/// let w = DualBSpline::from_elements(KnotVector::new(1, vec![0., 0., 0.25, 1., 1.]).unwrap(),
 ///     &planes).unwrap();
 /// assert_ulps_ne!(u, w);
 /// ```
@@ -338,7 +338,7 @@ mod tests {
     use glam::DVec3;
 
     fn bezier(control: Vec<DVec4>) -> DualBezier {
-        DualBezier::try_new(control).unwrap()
+        DualBezier::new(control).unwrap()
     }
 
     #[test]
@@ -378,7 +378,7 @@ mod tests {
         let k = KnotVector::clamped_uniform(3, 40).unwrap();
         let c = BSplineCurve::from_weighted(k.clone(), &pts, &w).unwrap();
         for lambda in [-3.3, 1.0 / 3.0, 7e-123, -9.1e88] {
-            let d = BSplineCurve::try_new(
+            let d = BSplineCurve::new(
                 k.clone(),
                 c.control_vectors().iter().map(|v| lambda * *v).collect(),
             )
@@ -387,14 +387,14 @@ mod tests {
             assert!(c.ulps_eq(&d, DEFAULT_EPSILON, 4));
         }
         let other_knots = KnotVector::clamped_uniform(2, 40).unwrap();
-        let e = BSplineCurve::try_new(other_knots, c.control_vectors().to_vec()).unwrap();
+        let e = BSplineCurve::new(other_knots, c.control_vectors().to_vec()).unwrap();
         assert!(!c.abs_diff_eq(&e, 1e-3));
     }
 
     #[test]
     fn knots_are_compared_in_parameter_units() {
-        let k = KnotVector::try_new(vec![0., 0., 1., 2., 2.], 1).unwrap();
-        let l = KnotVector::try_new(vec![0., 0., 1.0 + 1e-6, 2., 2.], 1).unwrap();
+        let k = KnotVector::new(1, vec![0., 0., 1., 2., 2.]).unwrap();
+        let l = KnotVector::new(1, vec![0., 0., 1.0 + 1e-6, 2., 2.]).unwrap();
         assert!(k.abs_diff_eq(&l, 2e-6) && !k.abs_diff_eq(&l, 1e-7));
         assert!(!k.abs_diff_eq(&l, f64::NAN));
         let b = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X], &[1.0, 1.0]).unwrap();

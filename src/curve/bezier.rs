@@ -25,7 +25,7 @@ use crate::{Element, Error, Plane, Point, Projectivity};
 /// use developable::{Plane, RationalBezier, RationalCurve};
 /// use glam::DVec4;
 /// // A pencil of planes through the z-axis, from x = 0 to y = 0.
-/// let u = RationalBezier::<Plane>::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+/// let u = RationalBezier::<Plane>::new(vec![DVec4::X, DVec4::Y]).unwrap();
 /// let h = u.eval(0.5).unwrap();
 /// assert_eq!(h.homogeneous(), DVec4::new(0.5, 0.5, 0.0, 0.0));
 /// ```
@@ -64,7 +64,7 @@ impl<E: Element> TryFrom<RawBezier> for RationalBezier<E> {
                 found: r.control.len(),
             });
         }
-        RationalBezier::try_new(r.control)
+        RationalBezier::new(r.control)
     }
 }
 
@@ -91,11 +91,11 @@ impl<E: Element> RationalBezier<E> {
     /// ```
     /// use developable::{Error, Index, Point, RationalBezier};
     /// use glam::DVec4;
-    /// assert!(RationalBezier::<Point>::try_new(vec![DVec4::W]).is_err());
-    /// assert_eq!(RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::ZERO]).unwrap_err(),
+    /// assert!(RationalBezier::<Point>::new(vec![DVec4::W]).is_err());
+    /// assert_eq!(RationalBezier::<Point>::new(vec![DVec4::W, DVec4::ZERO]).unwrap_err(),
     ///     Error::ZeroVector { at: Index::Element(1) });
     /// ```
-    pub fn try_new(control: Vec<DVec4>) -> Result<Self, Error> {
+    pub fn new(control: Vec<DVec4>) -> Result<Self, Error> {
         if control.len() < 2 || control.len() > MAX_DEGREE + 1 {
             return Err(Error::Degree {
                 min: 1,
@@ -122,7 +122,7 @@ impl<E: Element> RationalBezier<E> {
     /// assert!(u.eval(0.5).unwrap().homogeneous().x > 0.0);
     /// ```
     pub fn from_elements(elements: &[E]) -> Result<Self, Error> {
-        Self::try_new(elements.iter().map(|e| e.vector()).collect())
+        Self::new(elements.iter().map(|e| e.vector()).collect())
     }
 
     /// A curve from control elements given up to scale and one frame
@@ -144,7 +144,7 @@ impl<E: Element> RationalBezier<E> {
     /// assert!(c.frame(0).unwrap().coincides(f));
     /// ```
     pub fn from_frames(elements: &[E], frames: &[E]) -> Result<Self, Error> {
-        Self::try_new(frames::normalize_with_frames(elements, frames)?)
+        Self::new(frames::normalize_with_frames(elements, frames)?)
     }
 
     /// The control elements (the projective points or planes Bᵢ).
@@ -169,7 +169,7 @@ impl<E: Element> RationalBezier<E> {
     /// ```
     /// use developable::{Point, RationalBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 2.0, 0.0, 2.0),
+    /// let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 2.0, 0.0, 2.0),
     ///     DVec4::new(3.0, 0.0, 1.0, 1.0)]).unwrap();
     /// let (l, r) = c.split(0.25).unwrap();
     /// assert_eq!(l.control_vectors()[2], r.control_vectors()[0]);
@@ -197,7 +197,7 @@ impl<E: Element> RationalBezier<E> {
                 pts[i] = pts[i].lerp(pts[i + 1], t);
             }
         }
-        let check = |v: Vec<DVec4>| Self::try_new(v).map_err(|_| Error::BasePoint { t });
+        let check = |v: Vec<DVec4>| Self::new(v).map_err(|_| Error::BasePoint { t });
         Ok((check(left)?, check(right)?))
     }
 
@@ -209,7 +209,7 @@ impl<E: Element> RationalBezier<E> {
     /// ```
     /// use developable::{Plane, RationalBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let u = RationalBezier::<Plane>::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+    /// let u = RationalBezier::<Plane>::new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
     /// let piece = u.segment(0.2, 0.6).unwrap();
     /// let (x, y) = (u.eval_homogeneous(0.3).unwrap(), piece.eval_homogeneous(0.25).unwrap());
     /// assert!((x - y).length() < 1e-15);
@@ -232,7 +232,7 @@ impl<E: Element> RationalBezier<E> {
         let control = (0..=m)
             .map(|i| self.blossom(|r| if r <= m - i { a } else { b }))
             .collect();
-        Self::try_new(control)
+        Self::new(control)
     }
 
     /// The blossom (polar form) `b(x₁, …, x_m)`, xᵣ = `arg(r)`.
@@ -249,7 +249,7 @@ impl<E: Element> RationalBezier<E> {
     /// ```
     /// use developable::{Point, RationalBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
+    /// let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
     /// assert_eq!(c.reversed().eval_homogeneous(0.2).unwrap(), c.eval_homogeneous(0.8).unwrap());
     /// ```
     #[must_use]
@@ -273,7 +273,7 @@ impl<E: Element> RationalBezier<E> {
     /// ```
     /// use developable::{Point, RationalBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 1.0, 0.0, 2.0)]).unwrap();
+    /// let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 1.0, 0.0, 2.0)]).unwrap();
     /// let e = c.elevated().unwrap();
     /// assert_eq!(e.degree(), 2);
     /// assert!((e.eval_homogeneous(0.3).unwrap() - c.eval_homogeneous(0.3).unwrap()).length() < 1e-15);
@@ -295,7 +295,7 @@ impl<E: Element> RationalBezier<E> {
             control.push(a * b[i - 1] + (1.0 - a) * b[i]);
         }
         control.push(b[m]);
-        Self::try_new(control)
+        Self::new(control)
     }
 
     /// The image under a projective map (points `M·Bᵢ`, planes `M⁻ᵀ·Bᵢ`):
@@ -307,13 +307,13 @@ impl<E: Element> RationalBezier<E> {
     /// ```
     /// use developable::{Element, Point, Projectivity, RationalBezier, RationalCurve};
     /// use glam::{DVec3, DVec4};
-    /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
+    /// let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
     /// let map = Projectivity::translation(DVec3::Y).unwrap();
     /// let moved = c.transformed(&map).unwrap();
     /// assert!(moved.eval(0.4).unwrap().coincides(map.apply(c.eval(0.4).unwrap())));
     /// ```
     pub fn transformed(&self, map: &Projectivity) -> Result<Self, Error> {
-        Self::try_new(super::map_control::<E>(&self.control, self.scale(), map))
+        Self::new(super::map_control::<E>(&self.control, self.scale(), map))
     }
 }
 
@@ -391,6 +391,6 @@ impl RationalBezier<Point> {
     /// assert_eq!(c.eval(0.5).unwrap().to_cartesian(), Some(DVec3::new(0.75, 0.0, 0.0)));
     /// ```
     pub fn from_weighted(points: &[DVec3], weights: &[f64]) -> Result<Self, Error> {
-        Self::try_new(super::weighted_vectors(points, weights)?)
+        Self::new(super::weighted_vectors(points, weights)?)
     }
 }

@@ -44,7 +44,7 @@ use crate::{Element, Error, Plane, Point, Projectivity};
 /// The control vectors are the normalized homogeneous vectors as stored
 /// (their signs and scales are weights: see [the notes](crate::math), §8).
 /// A [`RationalBezier`] has the same form without `"knots"`. Reading
-/// validates like [`RationalBSpline::try_new`].
+/// validates like [`RationalBSpline::new`].
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde",
@@ -71,7 +71,7 @@ struct RawBSpline {
 impl<E: Element> TryFrom<RawBSpline> for RationalBSpline<E> {
     type Error = Error;
     fn try_from(r: RawBSpline) -> Result<Self, Error> {
-        RationalBSpline::try_new(KnotVector::try_new(r.knots, r.degree)?, r.control)
+        RationalBSpline::new(KnotVector::new(r.degree, r.knots)?, r.control)
     }
 }
 
@@ -100,10 +100,10 @@ impl<E: Element> RationalBSpline<E> {
     /// use developable::{Counted, Error, KnotVector, Plane, RationalBSpline};
     /// use glam::DVec4;
     /// let knots = KnotVector::clamped_uniform(2, 4).unwrap();
-    /// assert_eq!(RationalBSpline::<Plane>::try_new(knots, vec![DVec4::X; 3]).unwrap_err(),
+    /// assert_eq!(RationalBSpline::<Plane>::new(knots, vec![DVec4::X; 3]).unwrap_err(),
     ///     Error::Count { what: Counted::ControlElements, expected: 4, found: 3 });
     /// ```
-    pub fn try_new(knots: KnotVector, control: Vec<DVec4>) -> Result<Self, Error> {
+    pub fn new(knots: KnotVector, control: Vec<DVec4>) -> Result<Self, Error> {
         if control.len() != knots.control_count() {
             return Err(Error::Count {
                 what: Counted::ControlElements,
@@ -130,7 +130,7 @@ impl<E: Element> RationalBSpline<E> {
     /// assert_eq!(u.eval(0.5).unwrap(), Plane::YZ); // interpolates the middle plane at its knot
     /// ```
     pub fn from_elements(knots: KnotVector, elements: &[E]) -> Result<Self, Error> {
-        Self::try_new(knots, elements.iter().map(|e| e.vector()).collect())
+        Self::new(knots, elements.iter().map(|e| e.vector()).collect())
     }
 
     /// A curve from control elements given up to scale and one frame
@@ -146,7 +146,7 @@ impl<E: Element> RationalBSpline<E> {
     /// assert!(u.frame(0).unwrap().coincides(f[0]) && u.frame(1).unwrap().coincides(f[1]));
     /// ```
     pub fn from_frames(knots: KnotVector, elements: &[E], frames: &[E]) -> Result<Self, Error> {
-        Self::try_new(
+        Self::new(
             knots,
             super::frame_elements::normalize_with_frames(elements, frames)?,
         )
@@ -157,7 +157,7 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     /// use developable::{Point, RationalBezier, RationalBSpline, RationalCurve};
     /// use glam::DVec4;
-    /// let b = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
+    /// let b = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 2.0)]).unwrap();
     /// let s = RationalBSpline::from_bezier(&b);
     /// assert_eq!(s.eval_homogeneous(0.3).unwrap(), b.eval_homogeneous(0.3).unwrap());
     /// ```
@@ -203,7 +203,7 @@ impl<E: Element> RationalBSpline<E> {
     ) -> Result<Self, Error> {
         let raw: Vec<&[DVec4]> = pieces.iter().map(|b| b.control_vectors()).collect();
         let control = assemble_pieces(&knots, &raw)?;
-        Self::try_new(knots, control)
+        Self::new(knots, control)
     }
 
     /// The knot vector.
@@ -266,7 +266,7 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
     /// use glam::DVec4;
-    /// let u = RationalBSpline::<Plane>::try_new(KnotVector::clamped_uniform(2, 3).unwrap(),
+    /// let u = RationalBSpline::<Plane>::new(KnotVector::clamped_uniform(2, 3).unwrap(),
     ///     vec![DVec4::X, DVec4::new(1.0, 1.0, 0.0, 1.0), DVec4::Y]).unwrap();
     /// let v = u.insert_knot(0.4).unwrap();
     /// assert_eq!(v.control_vectors().len(), 4);
@@ -282,7 +282,7 @@ impl<E: Element> RationalBSpline<E> {
         new_knots.extend_from_slice(&u[..=k]);
         new_knots.push(t);
         new_knots.extend_from_slice(&u[k + 1..]);
-        let knots = KnotVector::try_new(new_knots, m)?;
+        let knots = KnotVector::new(m, new_knots)?;
         let d = &self.control;
         let mut q = Vec::with_capacity(d.len() + 1);
         for i in 0..=d.len() {
@@ -296,7 +296,7 @@ impl<E: Element> RationalBSpline<E> {
             };
             q.push(v);
         }
-        Self::try_new(knots, q)
+        Self::new(knots, q)
     }
 
     /// Inserts several knots (knot refinement), in any order; repeated
@@ -368,7 +368,7 @@ impl<E: Element> RationalBSpline<E> {
             };
             control.push(value);
         }
-        Self::try_new(knots, control)
+        Self::new(knots, control)
     }
 
     /// The piece of the curve over [a, b] (inside the domain, a < b) as a
@@ -377,8 +377,8 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
     /// use glam::DVec4;
-    /// let knots = KnotVector::try_new(vec![0., 1., 2., 3., 4., 5., 6., 7.], 3).unwrap(); // unclamped
-    /// let u = RationalBSpline::<Plane>::try_new(knots,
+    /// let knots = KnotVector::new(3, vec![0., 1., 2., 3., 4., 5., 6., 7.]).unwrap(); // unclamped
+    /// let u = RationalBSpline::<Plane>::new(knots,
     ///     vec![DVec4::X, DVec4::Y, DVec4::Z, DVec4::new(1.0, 1.0, 0.0, 1.0)]).unwrap();
     /// let s = u.segment(3.2, 3.9).unwrap();
     /// assert!(s.knots().is_clamped());
@@ -394,7 +394,7 @@ impl<E: Element> RationalBSpline<E> {
         let mut v = vec![a; m + 1];
         v.extend(self.knots.knots().iter().filter(|&&u| u > a && u < b));
         v.extend(std::iter::repeat_n(b, m + 1));
-        self.reknot(KnotVector::try_new(v, m)?, false)
+        self.reknot(KnotVector::new(m, v)?, false)
     }
 
     /// The same curve with a clamped knot vector over the same domain.
@@ -402,8 +402,8 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
     /// use glam::DVec4;
-    /// let knots = KnotVector::try_new(vec![0., 1., 2., 3., 4., 5.], 2).unwrap(); // unclamped, domain [2, 3]
-    /// let u = RationalBSpline::<Plane>::try_new(knots, vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+    /// let knots = KnotVector::new(2, vec![0., 1., 2., 3., 4., 5.]).unwrap(); // unclamped, domain [2, 3]
+    /// let u = RationalBSpline::<Plane>::new(knots, vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
     /// let c = u.clamped().unwrap();
     /// assert!(c.knots().is_clamped() && c.domain() == u.domain());
     /// assert!((c.eval_homogeneous(2.5).unwrap() - u.eval_homogeneous(2.5).unwrap()).length() < 1e-15);
@@ -422,7 +422,7 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
     /// use glam::DVec4;
-    /// let u = RationalBSpline::<Plane>::try_new(KnotVector::clamped_uniform(2, 4).unwrap(),
+    /// let u = RationalBSpline::<Plane>::new(KnotVector::clamped_uniform(2, 4).unwrap(),
     ///     vec![DVec4::X, DVec4::Y, DVec4::Z, DVec4::new(1.0, 1.0, 0.0, 1.0)]).unwrap();
     /// let (a, b) = u.split(0.3).unwrap();
     /// assert_eq!((a.domain(), b.domain()), ((0.0, 0.3), (0.3, 1.0)));
@@ -453,7 +453,7 @@ impl<E: Element> RationalBSpline<E> {
         let mut out = Vec::new();
         let mut error = None;
         self.visit_bezier_pieces(
-            &mut |a, b, piece| match RationalBezier::try_new(piece.to_vec()) {
+            &mut |a, b, piece| match RationalBezier::new(piece.to_vec()) {
                 Ok(c) => out.push((a, b, c)),
                 Err(e) => {
                     error.get_or_insert(e);
@@ -472,7 +472,7 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
     /// use glam::DVec4;
-    /// let u = RationalBSpline::<Plane>::try_new(KnotVector::clamped_uniform(1, 3).unwrap(),
+    /// let u = RationalBSpline::<Plane>::new(KnotVector::clamped_uniform(1, 3).unwrap(),
     ///     vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
     /// let (a, b) = (u.reversed().eval_homogeneous(0.2).unwrap(), u.eval_homogeneous(0.8).unwrap());
     /// assert!((a - b).length() < 1e-15);
@@ -494,7 +494,7 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     /// use developable::{KnotVector, Plane, RationalBSpline, RationalCurve};
     /// use glam::DVec4;
-    /// let u = RationalBSpline::<Plane>::try_new(KnotVector::clamped_uniform(1, 2).unwrap(),
+    /// let u = RationalBSpline::<Plane>::new(KnotVector::clamped_uniform(1, 2).unwrap(),
     ///     vec![DVec4::X, DVec4::Y]).unwrap();
     /// let v = u.reparameterized(10.0, 20.0).unwrap();
     /// assert_eq!(v.domain(), (10.0, 20.0));
@@ -539,7 +539,7 @@ impl<E: Element> RationalBSpline<E> {
         for (value, mult) in clamped.knots.distinct() {
             v.extend(std::iter::repeat_n(value, mult + 1));
         }
-        clamped.reknot(KnotVector::try_new(v, m + 1)?, true)
+        clamped.reknot(KnotVector::new(m + 1, v)?, true)
     }
 
     /// The image under a projective map (points `M·Dᵢ`, planes `M⁻ᵀ·Dᵢ`).
@@ -551,13 +551,13 @@ impl<E: Element> RationalBSpline<E> {
     /// ```
     /// use developable::{Element, KnotVector, Plane, Projectivity, RationalBSpline, RationalCurve};
     /// use glam::{DVec3, DVec4};
-    /// let u = RationalBSpline::<Plane>::try_new(KnotVector::clamped_uniform(1, 2).unwrap(),
+    /// let u = RationalBSpline::<Plane>::new(KnotVector::clamped_uniform(1, 2).unwrap(),
     ///     vec![DVec4::X, DVec4::Z]).unwrap();
     /// let map = Projectivity::rotation(DVec3::Y, 0.4).unwrap();
     /// assert!(u.transformed(&map).unwrap().eval(0.5).unwrap().coincides(map.apply(u.eval(0.5).unwrap())));
     /// ```
     pub fn transformed(&self, map: &Projectivity) -> Result<Self, Error> {
-        Self::try_new(
+        Self::new(
             self.knots.clone(),
             super::map_control::<E>(&self.control, self.scale(), map),
         )
@@ -645,7 +645,7 @@ impl RationalBSpline<Point> {
         points: &[DVec3],
         weights: &[f64],
     ) -> Result<Self, Error> {
-        Self::try_new(knots, super::weighted_vectors(points, weights)?)
+        Self::new(knots, super::weighted_vectors(points, weights)?)
     }
 }
 

@@ -39,7 +39,7 @@ impl<E: Element> RationalBezier<E> {
         }
         let b = self.control_vectors();
         let factor = 2.0 * (m - 1) as f64 / m as f64;
-        RationalBezier::try_new(vec![b[0], b[1], factor * b[2]])
+        RationalBezier::new(vec![b[0], b[1], factor * b[2]])
     }
 
     /// The special osculating conic at the end Bₘ: control vectors
@@ -94,7 +94,7 @@ impl<E: Element> RationalBezier<E> {
         let piece = (0..=m)
             .map(|i| self.blossom(|r| if r <= m - i { t } else { end }))
             .collect();
-        RationalBezier::try_new(piece)?.osculating_conic_at_start()
+        RationalBezier::new(piece)?.osculating_conic_at_start()
     }
 }
 
@@ -108,7 +108,7 @@ impl RationalBezier<Plane> {
     /// ```
     /// use developable::{DualBezier, PlaneCurve, RationalCurve};
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
+    /// let u = DualBezier::new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
     ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0)]).unwrap();
     /// let cone = u.osculating_cone(0.3).unwrap();
     /// // Its vertex is the point of regression at t, and it shares the generator.
@@ -120,7 +120,7 @@ impl RationalBezier<Plane> {
     /// ```
     /// use developable::{DualBSpline, KnotVector, PlaneCurve, RationalCurve};
     /// use glam::DVec4;
-    /// let u = DualBSpline::try_new(KnotVector::clamped_uniform(3, 5).unwrap(), vec![
+    /// let u = DualBSpline::new(KnotVector::clamped_uniform(3, 5).unwrap(), vec![
     ///     DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
     ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0),
     ///     DVec4::new(-4.0, 1.0, 0.5, 1.0)]).unwrap();
@@ -160,7 +160,7 @@ impl<E: Element> RationalBSpline<E> {
         let u = self.knots().knots();
         let (a, b) = (u[span], u[span + 1]);
         let piece = self.segment(a, b)?;
-        let bezier = RationalBezier::try_new(piece.control_vectors().to_vec())?;
+        let bezier = RationalBezier::new(piece.control_vectors().to_vec())?;
         bezier.osculating_conic((t - a) / (b - a))
     }
 }

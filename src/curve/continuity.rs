@@ -48,12 +48,12 @@ pub enum Continuity {
 /// ```
 /// use developable::{Continuity, DualBezier, RationalCurve, geometric_continuity};
 /// use glam::DVec4;
-/// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0),
+/// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0),
 ///     DVec4::new(0.3, 1.0, 0.0, -1.0), DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
 /// let (a, b) = u.split(0.4).unwrap();
 /// assert_eq!(geometric_continuity(&a, &b), Continuity::G2);
 /// let [c0, c1] = a.g1_continuation(2.0).unwrap();
-/// let v = DualBezier::try_new(vec![c0.homogeneous(), c1.homogeneous(), DVec4::new(0.0, 0.0, 1.0, -3.0)]).unwrap();
+/// let v = DualBezier::new(vec![c0.homogeneous(), c1.homogeneous(), DVec4::new(0.0, 0.0, 1.0, -3.0)]).unwrap();
 /// assert_eq!(geometric_continuity(&a, &v), Continuity::G1);
 /// ```
 pub fn geometric_continuity<A, B>(first: &A, second: &B) -> Continuity
@@ -149,10 +149,7 @@ pub(crate) fn g1_continuation<C: RationalCurve + ?Sized>(
     }
     let [a, b] = curve.penultimate(curve.domain().1)?;
     let c1 = b + ratio * (b - a);
-    Ok([
-        C::Element::try_from_vector(b)?,
-        C::Element::try_from_vector(c1)?,
-    ])
+    Ok([C::Element::from_vector(b)?, C::Element::from_vector(c1)?])
 }
 
 #[cfg(test)]
@@ -177,7 +174,7 @@ mod tests {
         assert_eq!(geometric_continuity(&b, &a), Continuity::None);
         // Same point and tangent, other curvature: G¹.
         let [c0, c1] = a.g1_continuation(1.0).unwrap();
-        let d = BezierCurve::try_new(vec![
+        let d = BezierCurve::new(vec![
             c0.homogeneous(),
             c1.homogeneous(),
             DVec4::new(5.0, 0.0, 0.0, 1.0),
@@ -191,7 +188,7 @@ mod tests {
 
     #[test]
     fn developables_join_along_a_generator() {
-        let u = DualBezier::try_new(vec![
+        let u = DualBezier::new(vec![
             DVec4::new(1.0, 0.0, 0.2, -1.0),
             DVec4::new(0.3, 1.0, 0.0, -1.0),
             DVec4::new(-1.0, 0.1, 0.4, -1.0),
@@ -199,7 +196,7 @@ mod tests {
         ])
         .unwrap();
         let [c0, c1] = g1_continuation(&u, 1.0).unwrap();
-        let v = DualBezier::try_new(vec![
+        let v = DualBezier::new(vec![
             c0.homogeneous(),
             c1.homogeneous(),
             DVec4::new(0.0, 0.5, 1.0, -2.0),

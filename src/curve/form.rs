@@ -24,7 +24,7 @@ pub(crate) mod sealed {
 /// ```
 /// use developable::{CurveForm, DualBezier, KnotVector};
 /// use glam::DVec4;
-/// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+/// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
 /// assert_eq!(u.knot_vector(), KnotVector::bezier(2).unwrap());
 /// ```
 pub trait CurveForm: RationalCurve + Clone + sealed::Sealed {
@@ -50,7 +50,7 @@ pub trait CurveForm: RationalCurve + Clone + sealed::Sealed {
     /// use developable::{BezierCurve, CurveForm, DualBezier, KnotVector, Point};
     /// use glam::DVec4;
     /// let c = DualBezier::assemble::<Point>(KnotVector::bezier(1).unwrap(), vec![DVec4::W, DVec4::X]).unwrap();
-    /// assert_eq!(c, BezierCurve::try_new(vec![DVec4::W, DVec4::X]).unwrap());
+    /// assert_eq!(c, BezierCurve::new(vec![DVec4::W, DVec4::X]).unwrap());
     /// assert!(DualBezier::assemble::<Point>(KnotVector::clamped_uniform(1, 3).unwrap(),
     ///     vec![DVec4::W; 3]).is_err());
     /// ```
@@ -77,7 +77,7 @@ impl<E: Element> CurveForm for RationalBezier<E> {
                 found: knots.distinct().len().saturating_sub(1),
             });
         }
-        RationalBezier::try_new(control)
+        RationalBezier::new(control)
     }
 }
 
@@ -92,6 +92,6 @@ impl<E: Element> CurveForm for RationalBSpline<E> {
         knots: KnotVector,
         control: Vec<DVec4>,
     ) -> Result<RationalBSpline<F>, Error> {
-        RationalBSpline::try_new(knots, control)
+        RationalBSpline::new(knots, control)
     }
 }

@@ -89,7 +89,7 @@ mod tests {
     use crate::Point;
 
     fn p(v: [f64; 4]) -> Point {
-        Point::try_from_homogeneous(DVec4::from_array(v)).unwrap()
+        Point::from_homogeneous(DVec4::from_array(v)).unwrap()
     }
 
     #[test]

@@ -10,7 +10,7 @@ use glam::DVec4;
 /// ```
 /// use developable::{MAX_DEGREE, RationalBezier, Point};
 /// use glam::DVec4;
-/// assert!(RationalBezier::<Point>::try_new(vec![DVec4::W; MAX_DEGREE + 2]).is_err());
+/// assert!(RationalBezier::<Point>::new(vec![DVec4::W; MAX_DEGREE + 2]).is_err());
 /// ```
 pub const MAX_DEGREE: usize = 32;
 
@@ -47,7 +47,7 @@ pub(crate) fn with_copy<R>(src: &[DVec4], f: impl FnOnce(&mut [DVec4]) -> R) -> 
 /// ```
 /// use developable::{Point, RationalBezier, RationalCurve};
 /// use glam::DVec4;
-/// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 1.0),
+/// let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 1.0),
 ///     DVec4::new(1.0, 1.0, 0.0, 1.0)]).unwrap();
 /// let level = c.level(0.5, 1).unwrap();
 /// assert_eq!(level.as_slice().len(), 2);
@@ -71,7 +71,7 @@ impl Level {
     /// ```
     /// use developable::{DualBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
     /// assert_eq!(u.level(0.5, 2).unwrap().as_slice(), &[u.eval_homogeneous(0.5).unwrap()]);
     /// ```
     #[must_use]

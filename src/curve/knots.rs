@@ -14,7 +14,7 @@ const MIN_SPAN: f64 = 1e-12;
 /// domain [u_m, u_{n+1}],   span k: u_k ≤ t < u_{k+1},  m ≤ k ≤ n
 /// ```
 ///
-/// Invariants checked by [`KnotVector::try_new`]: all knots finite,
+/// Invariants checked by [`KnotVector::new`]: all knots finite,
 /// non-decreasing, 1 ≤ m ≤ [`MAX_DEGREE`](crate::MAX_DEGREE), at least
 /// 2m + 2 knots; the first and last knot values occur at most m + 1 times,
 /// every other value at most m times (so that the curve is continuous);
@@ -29,7 +29,7 @@ const MIN_SPAN: f64 = 1e-12;
 /// ```
 /// use developable::KnotVector;
 /// // The NURBS Book, Ex. 2.3.
-/// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+/// let u = KnotVector::new(2, vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.]).unwrap();
 /// assert_eq!(u.domain(), (0.0, 5.0));
 /// assert_eq!(u.span(2.5).unwrap(), 4);
 /// assert!(u.is_clamped());
@@ -57,7 +57,7 @@ struct RawKnots {
 impl TryFrom<RawKnots> for KnotVector {
     type Error = Error;
     fn try_from(r: RawKnots) -> Result<Self, Error> {
-        KnotVector::try_new(r.knots, r.degree)
+        KnotVector::new(r.degree, r.knots)
     }
 }
 
@@ -76,11 +76,11 @@ impl KnotVector {
     ///
     /// ```
     /// use developable::{Error, KnotVector};
-    /// assert!(matches!(KnotVector::try_new(vec![0., 0., 0., 1., 1., 1.], 2), Ok(_)));
-    /// assert_eq!(KnotVector::try_new(vec![0., 0., 0., 0., 1., 1., 1.], 2).unwrap_err(),
+    /// assert!(matches!(KnotVector::new(2, vec![0., 0., 0., 1., 1., 1.]), Ok(_)));
+    /// assert_eq!(KnotVector::new(2, vec![0., 0., 0., 0., 1., 1., 1.]).unwrap_err(),
     ///     Error::KnotMultiplicity { value: 0.0, max: 3, found: 4 });
     /// ```
-    pub fn try_new(knots: Vec<f64>, degree: usize) -> Result<KnotVector, Error> {
+    pub fn new(degree: usize, knots: Vec<f64>) -> Result<KnotVector, Error> {
         if degree == 0 || degree > MAX_DEGREE {
             return Err(Error::Degree {
                 min: 1,
@@ -193,7 +193,7 @@ impl KnotVector {
         knots.extend(std::iter::repeat_n(0.0, degree + 1));
         knots.extend((1..spans).map(|i| i as f64 / spans as f64));
         knots.extend(std::iter::repeat_n(1.0, degree + 1));
-        KnotVector::try_new(knots, degree)
+        KnotVector::new(degree, knots)
     }
 
     /// The Bézier knot vector 0 (m + 1 times), 1 (m + 1 times).
@@ -248,7 +248,7 @@ impl KnotVector {
     ///
     /// ```
     /// use developable::KnotVector;
-    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// let u = KnotVector::new(2, vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.]).unwrap();
     /// assert_eq!(u.control_count(), 8); // 11 knots − degree − 1
     /// ```
     #[must_use]
@@ -260,7 +260,7 @@ impl KnotVector {
     ///
     /// ```
     /// use developable::KnotVector;
-    /// let u = KnotVector::try_new(vec![0., 1., 2., 3., 4., 5.], 2).unwrap(); // unclamped
+    /// let u = KnotVector::new(2, vec![0., 1., 2., 3., 4., 5.]).unwrap(); // unclamped
     /// assert_eq!(u.domain(), (2.0, 3.0));
     /// ```
     #[must_use]
@@ -275,7 +275,7 @@ impl KnotVector {
     /// ```
     /// use developable::KnotVector;
     /// assert!(KnotVector::clamped_uniform(2, 5).unwrap().is_clamped());
-    /// assert!(!KnotVector::try_new(vec![0., 1., 2., 3., 4., 5.], 2).unwrap().is_clamped());
+    /// assert!(!KnotVector::new(2, vec![0., 1., 2., 3., 4., 5.]).unwrap().is_clamped());
     /// ```
     #[must_use]
     pub fn is_clamped(&self) -> bool {
@@ -287,7 +287,7 @@ impl KnotVector {
     ///
     /// ```
     /// use developable::KnotVector;
-    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// let u = KnotVector::new(2, vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.]).unwrap();
     /// assert_eq!((u.multiplicity(4.0), u.multiplicity(0.5)), (2, 0));
     /// ```
     #[must_use]
@@ -299,7 +299,7 @@ impl KnotVector {
     ///
     /// ```
     /// use developable::KnotVector;
-    /// let u = KnotVector::try_new(vec![0., 0., 1., 1.], 1).unwrap();
+    /// let u = KnotVector::new(1, vec![0., 0., 1., 1.]).unwrap();
     /// assert_eq!(u.distinct(), vec![(0.0, 2), (1.0, 2)]);
     /// ```
     #[must_use]
@@ -335,7 +335,7 @@ impl KnotVector {
     ///
     /// ```
     /// use developable::KnotVector;
-    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 2., 2.], 2).unwrap();
+    /// let u = KnotVector::new(2, vec![0., 0., 0., 1., 2., 2., 2.]).unwrap();
     /// assert_eq!(u.span(0.0).unwrap(), 2);
     /// assert_eq!(u.span(1.0).unwrap(), 3);
     /// assert_eq!(u.span(2.0).unwrap(), 3);
@@ -378,7 +378,7 @@ impl KnotVector {
     /// ```
     /// use developable::KnotVector;
     /// // The NURBS Book, Ex. 2.3: N₂,₂ = 1/8, N₃,₂ = 6/8, N₄,₂ = 1/8 at u = 5/2.
-    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// let u = KnotVector::new(2, vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.]).unwrap();
     /// let mut n = [0.0; 3];
     /// assert_eq!(u.basis(2.5, &mut n).unwrap(), 4);
     /// assert_eq!(n, [0.125, 0.75, 0.125]);
@@ -425,7 +425,7 @@ impl KnotVector {
     /// ```
     /// use developable::KnotVector;
     /// // The NURBS Book, Ex. 2.4: at u = 5/2, N′₂,₂ = −½, N′₃,₂ = 0, N′₄,₂ = ½.
-    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// let u = KnotVector::new(2, vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.]).unwrap();
     /// let mut d = [0.0; 9];
     /// assert_eq!(u.basis_derivatives(2.5, 2, &mut d).unwrap(), 4);
     /// assert_eq!(&d[..3], &[0.125, 0.75, 0.125]);
@@ -515,7 +515,7 @@ impl KnotVector {
     ///
     /// ```
     /// use developable::KnotVector;
-    /// let u = KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap();
+    /// let u = KnotVector::new(2, vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.]).unwrap();
     /// assert_eq!(u.basis_function(3, 2.5).unwrap(), 0.75);
     /// ```
     pub fn basis_function(&self, i: usize, t: f64) -> Result<f64, Error> {
@@ -602,7 +602,7 @@ impl KnotVector {
                 }
             })
             .collect();
-        KnotVector::try_new(knots, self.degree)
+        KnotVector::new(self.degree, knots)
     }
 }
 
@@ -613,27 +613,27 @@ mod tests {
     #[test]
     fn bad_vectors() {
         assert!(matches!(
-            KnotVector::try_new(vec![0.0, 0.0, 1.0, f64::NAN], 1),
+            KnotVector::new(1, vec![0.0, 0.0, 1.0, f64::NAN]),
             Err(Error::NonFinite {
                 at: crate::Index::Element(3),
                 ..
             })
         ));
         assert!(matches!(
-            KnotVector::try_new(vec![0.0, 0.0, 1.0], 1),
+            KnotVector::new(1, vec![0.0, 0.0, 1.0]),
             Err(Error::TooFew { min: 4, .. })
         ));
         assert!(matches!(
-            KnotVector::try_new(vec![0.0, 0.0, 1.0, 1.0], 0),
+            KnotVector::new(0, vec![0.0, 0.0, 1.0, 1.0]),
             Err(Error::Degree { .. })
         ));
         assert!(matches!(
-            KnotVector::try_new(vec![0.0, 0.0, 0.0, 0.0], 1),
+            KnotVector::new(1, vec![0.0, 0.0, 0.0, 0.0]),
             Err(Error::KnotMultiplicity { .. })
         ));
         // interior multiplicity m + 1 = 3 for degree 2
         assert_eq!(
-            KnotVector::try_new(vec![0., 0., 0., 1., 1., 1., 2., 2., 2.], 2).unwrap_err(),
+            KnotVector::new(2, vec![0., 0., 0., 1., 1., 1., 2., 2., 2.]).unwrap_err(),
             Error::KnotMultiplicity {
                 value: 1.0,
                 max: 2,
@@ -642,7 +642,7 @@ mod tests {
         );
         // unclamped with an empty first span
         assert!(matches!(
-            KnotVector::try_new(vec![0., 1., 2., 2., 3., 4., 5.], 2),
+            KnotVector::new(2, vec![0., 1., 2., 2., 3., 4., 5.]),
             Err(Error::EmptyEndSpan { index: 2, .. })
         ));
     }
@@ -651,8 +651,7 @@ mod tests {
     fn basis_derivatives_match_curve_derivatives() {
         use crate::{Point, RationalBSpline, RationalCurve};
         use glam::DVec4;
-        let u =
-            KnotVector::try_new(vec![0., 0.5, 1., 1., 2., 3., 4.5, 5., 6., 6.5, 7.], 4).unwrap();
+        let u = KnotVector::new(4, vec![0., 0.5, 1., 1., 2., 3., 4.5, 5., 6., 6.5, 7.]).unwrap();
         let (a, b) = u.domain();
         let n = u.control_count();
         for s in 0..=12 {
@@ -666,7 +665,7 @@ mod tests {
                 let control = (0..n)
                     .map(|l| DVec4::new(if l == i { 1.0 } else { 0.0 }, 0.0, 0.0, 1.0))
                     .collect();
-                let c = RationalBSpline::<Point>::try_new(u.clone(), control).unwrap();
+                let c = RationalBSpline::<Point>::new(u.clone(), control).unwrap();
                 let mut h = [DVec4::ZERO; 6];
                 c.derivatives_into(t, &mut h).unwrap();
                 for (order, hv) in h.iter().enumerate() {
@@ -685,7 +684,7 @@ mod tests {
 
     #[test]
     fn basis_sums_to_one_and_matches_single_functions() {
-        let u = KnotVector::try_new(vec![0., 0.5, 1., 1., 2., 3., 4.5, 5., 6.], 3).unwrap();
+        let u = KnotVector::new(3, vec![0., 0.5, 1., 1., 2., 3., 4.5, 5., 6.]).unwrap();
         let (a, b) = u.domain();
         for s in 0..=20 {
             let t = a + (b - a) * s as f64 / 20.0;

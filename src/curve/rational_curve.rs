@@ -37,7 +37,7 @@ pub trait RationalCurve {
     /// ```
     /// use developable::{DualBezier, RationalCurve};
     /// use glam::DVec4;
-    /// assert_eq!(DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap().degree(), 2);
+    /// assert_eq!(DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap().degree(), 2);
     /// ```
     fn degree(&self) -> usize;
 
@@ -129,7 +129,7 @@ pub trait RationalCurve {
     /// ```
     /// use developable::{Plane, RationalBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let u = RationalBezier::<Plane>::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+    /// let u = RationalBezier::<Plane>::new(vec![DVec4::X, DVec4::Y]).unwrap();
     /// assert_eq!(u.eval_homogeneous(0.5).unwrap(), DVec4::new(0.5, 0.5, 0.0, 0.0));
     /// assert!(u.eval_homogeneous(1.5).is_err());
     /// ```
@@ -148,7 +148,7 @@ pub trait RationalCurve {
     /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X], &[1.0, 1.0]).unwrap();
     /// assert_eq!(c.eval(0.5).unwrap().to_cartesian(), Some(DVec3::new(0.5, 0.0, 0.0)));
     /// // X and −X are the same point, but the curve between them passes through 0.
-    /// let b = BezierCurve::try_new(vec![DVec4::W, -DVec4::W]).unwrap();
+    /// let b = BezierCurve::new(vec![DVec4::W, -DVec4::W]).unwrap();
     /// assert_eq!(b.eval(0.5), Err(Error::BasePoint { t: 0.5 }));
     /// ```
     fn eval(&self, t: f64) -> Result<Self::Element, Error> {
@@ -156,7 +156,7 @@ pub trait RationalCurve {
         if !(v.abs().max_element() > DEPENDENCE_TOLERANCE * self.scale()) {
             return Err(Error::BasePoint { t });
         }
-        Self::Element::try_from_vector(v)
+        Self::Element::from_vector(v)
     }
 
     /// The homogeneous derivative of the given order at t.
@@ -164,7 +164,7 @@ pub trait RationalCurve {
     /// ```
     /// use developable::{Point, RationalBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 1.0)]).unwrap();
+    /// let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 1.0)]).unwrap();
     /// assert_eq!(c.derivative(0.7, 1).unwrap(), DVec4::new(1.0, 0.0, 0.0, 0.0));
     /// assert_eq!(c.derivative(0.7, 2).unwrap(), DVec4::ZERO);
     /// ```
@@ -186,7 +186,7 @@ pub trait RationalCurve {
     /// ```
     /// use developable::{Point, RationalBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let c = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(2.0, 0.0, 0.0, 1.0)]).unwrap();
+    /// let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(2.0, 0.0, 0.0, 1.0)]).unwrap();
     /// let mut out = [DVec4::ZERO; 3];
     /// c.eval_many(&[0.0, 0.5, 1.0], &mut out).unwrap();
     /// assert_eq!(out[1], DVec4::new(1.0, 0.0, 0.0, 1.0));
@@ -246,9 +246,9 @@ pub trait RationalCurve {
     /// ```
     /// use developable::{DualBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::Z]).unwrap();
     /// assert_eq!(u.antepenultimate(1.0).unwrap(), [DVec4::X, DVec4::Y, DVec4::Z]);
-    /// assert!(DualBezier::try_new(vec![DVec4::X, DVec4::Y]).unwrap().antepenultimate(0.5).is_err());
+    /// assert!(DualBezier::new(vec![DVec4::X, DVec4::Y]).unwrap().antepenultimate(0.5).is_err());
     /// ```
     fn antepenultimate(&self, t: f64) -> Result<[DVec4; 3], Error> {
         let m = self.degree();
@@ -285,7 +285,7 @@ pub trait RationalCurve {
     /// let c = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0, 2.0, 1.0]).unwrap();
     /// assert!(c.tangent(0.3).unwrap().contains(c.eval(0.3).unwrap()));
     /// // Dually: the generator at t = 0 of a curve of planes is the line of its first two planes.
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
     /// let g = u.tangent(0.0).unwrap();
     /// assert!(g.lies_in(Plane::YZ) && g.lies_in(Plane::ZX));
     /// ```
@@ -296,8 +296,8 @@ pub trait RationalCurve {
             t,
             u: None,
         };
-        let a = Self::Element::try_from_vector(a).map_err(|_| undefined())?;
-        let b = Self::Element::try_from_vector(b).map_err(|_| undefined())?;
+        let a = Self::Element::from_vector(a).map_err(|_| undefined())?;
+        let b = Self::Element::from_vector(b).map_err(|_| undefined())?;
         <Self::Element as crate::projective::Sealed>::line_of(a, b).ok_or_else(undefined)
     }
 
@@ -319,7 +319,7 @@ pub trait RationalCurve {
     /// use developable::{DualBezier, RationalCurve};
     /// use glam::{DVec3, DVec4};
     /// // D₀*, D₁*, D₂* meet in the first point of regression, (0, 0, 1).
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
     /// assert_eq!(u.osculant(0.0).unwrap().to_cartesian(), Some(DVec3::Z));
     /// ```
     fn osculant(&self, t: f64) -> Result<<Self::Element as Element>::Dual, Error> {
@@ -329,7 +329,7 @@ pub trait RationalCurve {
             t,
             u: None,
         };
-        let e = |v| Self::Element::try_from_vector(v).map_err(|_| undefined());
+        let e = |v| Self::Element::from_vector(v).map_err(|_| undefined());
         crate::wedge(e(a)?, e(b)?, e(c)?).ok_or_else(undefined)
     }
 
@@ -346,7 +346,7 @@ pub trait RationalCurve {
     /// ```
     fn frame(&self, i: usize) -> Option<Self::Element> {
         let f = super::frame_elements::frame_vector(self.control_vectors(), i)?;
-        Self::Element::try_from_vector(f).ok()
+        Self::Element::from_vector(f).ok()
     }
 
     /// The first two control elements C₀, C₁ of a curve that continues
@@ -365,10 +365,10 @@ pub trait RationalCurve {
     /// ```
     /// use developable::{DualBezier, PlaneCurve, RationalCurve};
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0),
+    /// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0),
     ///     DVec4::new(0.3, 1.0, 0.0, -1.0), DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
     /// let [c0, c1] = u.g1_continuation(1.0).unwrap();
-    /// let v = DualBezier::try_new(vec![c0.homogeneous(), c1.homogeneous(), DVec4::Z]).unwrap();
+    /// let v = DualBezier::new(vec![c0.homogeneous(), c1.homogeneous(), DVec4::Z]).unwrap();
     /// assert!(u.generator(1.0).unwrap().coincides(v.generator(0.0).unwrap()));
     /// ```
     fn g1_continuation(&self, ratio: f64) -> Result<[Self::Element; 2], Error> {
@@ -407,7 +407,7 @@ pub trait RationalCurve {
         {
             return None;
         }
-        Self::Element::try_from_vector(v).ok()
+        Self::Element::from_vector(v).ok()
     }
 
     /// The number of sign changes of `H·D₀, …, H·Dₙ` for a dual element H
@@ -420,7 +420,7 @@ pub trait RationalCurve {
     /// ```
     /// use developable::{Plane, Point, RationalBezier, RationalCurve};
     /// use glam::DVec4;
-    /// let c = RationalBezier::<Point>::try_new(vec![
+    /// let c = RationalBezier::<Point>::new(vec![
     ///     DVec4::new(0.0, 0.0, -1.0, 1.0), DVec4::new(1.0, 0.0, 2.0, 1.0),
     ///     DVec4::new(2.0, 0.0, -1.0, 1.0)]).unwrap();
     /// assert_eq!(c.sign_changes(Plane::XY), 2);

@@ -48,7 +48,7 @@ impl DevelopableKind {
     /// ```
     /// use developable::{DevelopableKind, DualBezier, PlaneCurve};
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
+    /// let u = DualBezier::new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
     ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0)]).unwrap();
     /// assert_eq!(u.classify().kind.name(), "tangent");
     /// assert_eq!(DevelopableKind::Tangent.name(), "tangent");
@@ -182,11 +182,11 @@ pub(crate) fn classify_scaled(control: &[DVec4], tol: f64, size: Option<f64>) ->
     // (n, d′·L − n·c); a null vector (x, w) is the point (x + c·w/L, w/L).
     let point = |v: DVec4| {
         let w = v.w / length;
-        Point::try_from_homogeneous((v.truncate() + c * w).extend(w))
+        Point::from_homogeneous((v.truncate() + c * w).extend(w))
     };
     let plane = |v: DVec4| {
         let n = v.truncate();
-        Plane::try_from_homogeneous(n.extend(v.w * length - n.dot(c)))
+        Plane::from_homogeneous(n.extend(v.w * length - n.dot(c)))
     };
     let kind = if !(ratios[0] > tol) {
         plane(v[0]).map(DevelopableKind::Plane).ok()

@@ -144,7 +144,7 @@ fn finish<C: CurveForm<Element = Plane>>(
     let [a, b] = rows.rows;
     let net: Vec<Vec<DVec4>> = a.into_iter().zip(b).map(|(x, y)| vec![x, y]).collect();
     let knots_u = KnotVector::bezier(1)?;
-    RationalSurface::try_new(rows.knots, knots_u, net)
+    RationalSurface::new(rows.knots, knots_u, net)
 }
 
 /// The developable between α and β as one rational surface of degree
@@ -303,7 +303,7 @@ mod tests {
     /// The osculating planes of the twisted cubic (t, t², t³), t ∈ [0, 1]:
     /// its point of regression at t is (t, t², t³), at x = t.
     fn twisted_cubic() -> DualBezier {
-        DualBezier::try_new(vec![
+        DualBezier::new(vec![
             DVec4::new(0.0, 0.0, -1.0, 0.0),
             DVec4::new(0.0, 1.0, -1.0, 0.0),
             DVec4::new(-1.0, 2.0, -1.0, 0.0),
@@ -360,7 +360,7 @@ mod tests {
     #[test]
     fn a_cone_has_an_edge_in_the_patch_only_across_its_vertex() {
         // Tangent planes of x² + y² = z² (vertex at the origin).
-        let cone = DualBezier::try_new(vec![
+        let cone = DualBezier::new(vec![
             DVec4::new(1.0, 0.0, -1.0, 0.0),
             DVec4::new(0.0, 1.0, 0.0, 0.0),
             DVec4::new(-1.0, 0.0, -1.0, 0.0),
@@ -373,7 +373,7 @@ mod tests {
             [(0.0, 1.0)]
         );
         // A cylinder's edge is at infinity: never in a finite patch.
-        let cylinder = DualBezier::try_new(vec![
+        let cylinder = DualBezier::new(vec![
             DVec4::new(1.0, 0.0, 0.0, -1.0),
             DVec4::new(1.0, 1.0, 0.0, -1.0),
             DVec4::new(0.0, 1.0, 0.0, -1.0),
@@ -390,7 +390,7 @@ mod tests {
     #[test]
     fn equal_control_planes_name_the_undefined_generator() {
         let p = DVec4::new(1.0, 0.0, 0.2, -1.0);
-        let u = DualBezier::try_new(vec![p, 2.0 * p, DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
+        let u = DualBezier::new(vec![p, 2.0 * p, DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
         let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
         assert!(matches!(
             u.to_tensor_product(Plane::XY, beta),

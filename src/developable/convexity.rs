@@ -51,8 +51,8 @@ pub(crate) fn convexity_criterion(control: &[DVec4], alpha: Plane, beta: Plane) 
             for sb in [1.0, -1.0] {
                 let ok = (0..n - 1).all(|i| {
                     let (Ok(a), Ok(b)) = (
-                        Plane::try_from_homogeneous(control[i]),
-                        Plane::try_from_homogeneous(control[i + 1]),
+                        Plane::from_homogeneous(control[i]),
+                        Plane::from_homogeneous(control[i + 1]),
                     ) else {
                         return false;
                     };

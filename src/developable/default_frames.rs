@@ -84,7 +84,7 @@ pub fn default_frame_planes(planes: &[Plane], choice: &FrameChoice) -> Result<Ve
     let legs = planes.len() - 1;
     let mut unit: Vec<DVec4> = Vec::with_capacity(planes.len());
     for (index, p) in planes.iter().enumerate() {
-        let u = p.unit().ok_or(Error::DegenerateElement {
+        let u = p.hesse_form().ok_or(Error::DegenerateElement {
             what: crate::ElementDefect::PlaneAtInfinity,
             index,
         })?;
@@ -131,7 +131,7 @@ pub fn default_frame_planes(planes: &[Plane], choice: &FrameChoice) -> Result<Ve
             if f.length() <= crate::DEPENDENCE_TOLERANCE * 2.0 {
                 return Err(Error::CoincidentElements { index: i });
             }
-            Plane::try_from_homogeneous(f)
+            Plane::from_homogeneous(f)
         })
         .collect()
 }
@@ -189,7 +189,7 @@ mod tests {
         let inside = Point::from_cartesian(DVec3::new(0.0, 0.0, 0.5)).unwrap();
         let f = default_frame_planes(&[a, b], &FrameChoice::Convex { inside }).unwrap()[0];
         // The support bisector z = 1 keeps the inside point strictly on one side.
-        let v = f.unit().unwrap().homogeneous();
+        let v = f.hesse_form().unwrap().homogeneous();
         assert!((v.dot(inside.homogeneous()).abs() - 0.5).abs() < 1e-15);
         // The other choice is x = 0, through the inside point.
         let g = default_frame_planes(&[a, b], &FrameChoice::PerLeg(vec![Bisector::Difference]))

@@ -154,8 +154,8 @@ fn negated(plane: Plane) -> Plane {
 /// tie or at infinity, `false` on a tie of both.
 fn opposed(prev: Plane, next: Plane) -> bool {
     let (a, b): (DVec4, DVec4) = (
-        prev.normalized().homogeneous(),
-        next.normalized().homogeneous(),
+        prev.unit_vector().homogeneous(),
+        next.unit_vector().homogeneous(),
     );
     if !prev.is_at_infinity() && !next.is_at_infinity() {
         // ‖n‖ > τ·‖V‖ for both, so the normals normalize safely.
@@ -266,7 +266,10 @@ mod tests {
         assert!(same_up_to_sign(&o, &planes));
         assert_eq!(o[0], planes[0]);
         for w in o.windows(2) {
-            let (a, b) = (w[0].unit().unwrap().normal(), w[1].unit().unwrap().normal());
+            let (a, b) = (
+                w[0].hesse_form().unwrap().normal(),
+                w[1].hesse_form().unwrap().normal(),
+            );
             assert!(a.dot(b) > 0.9);
         }
         // Around a convex cylinder, continuing agrees with orienting toward the
@@ -320,7 +323,7 @@ mod tests {
     }
 
     fn to_plane(v: DVec4) -> Plane {
-        Plane::try_from_homogeneous(v).unwrap()
+        Plane::from_homogeneous(v).unwrap()
     }
 
     #[test]

@@ -21,7 +21,7 @@ use crate::{CurveForm, Error, Line, Plane, Point, RationalSurface};
 /// use developable::{DualBezier, PlaneCurve, RationalCurve};
 /// use glam::DVec4;
 /// // Tangent planes of a cone with vertex at the origin.
-/// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, -1.0, 0.0),
+/// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, -1.0, 0.0),
 ///     DVec4::new(0.0, 1.0, -1.0, 0.0), DVec4::new(-1.0, 0.0, -1.0, 0.0)]).unwrap();
 /// let g = u.generator(0.5).unwrap();
 /// assert!(g.lies_in(u.eval(0.5).unwrap()));
@@ -33,7 +33,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// ```
     /// use developable::{DualBezier, Plane, PlaneCurve};
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y]).unwrap();
     /// assert_eq!(u.tangent_plane(0.0).unwrap(), Plane::YZ);
     /// ```
     fn tangent_plane(&self, t: f64) -> Result<Plane, Error> {
@@ -48,7 +48,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// use developable::{DualBezier, Plane, PlaneCurve};
     /// use glam::DVec4;
     /// // The first generator is the line of the first two control planes.
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
     /// let g = u.generator(0.0).unwrap();
     /// assert!(g.lies_in(Plane::YZ) && g.lies_in(Plane::ZX));
     /// ```
@@ -66,7 +66,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// use developable::{DualBezier, PlaneCurve};
     /// use glam::{DVec3, DVec4};
     /// // D₀*, D₁*, D₂* meet in the first point of regression: here (0, 0, 1).
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
     /// assert_eq!(u.regression_point(0.0).unwrap().to_cartesian(), Some(DVec3::Z));
     /// ```
     fn regression_point(&self, t: f64) -> Result<Point, Error> {
@@ -81,7 +81,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// use developable::{DevelopableKind, DualBezier, PlaneCurve};
     /// use glam::{DVec3, DVec4};
     /// // Three tangent planes of the cylinder x² + y² = 1.
-    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.0, -1.0),
+    /// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.0, -1.0),
     ///     DVec4::new(1.0, 1.0, 0.0, -1.0), DVec4::new(0.0, 1.0, 0.0, -1.0)]).unwrap();
     /// match u.classify().kind {
     ///     DevelopableKind::Cylinder(d) => assert!(d.cross(DVec3::Z).length() < 1e-15),
@@ -99,7 +99,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// use developable::{DevelopableKind, DualBezier, PlaneCurve};
     /// use glam::DVec4;
     /// // Three planes through the z-axis, one tilted by 1e-7: a pencil within 1e-6.
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(1.0, 1.0, 1e-7, 0.0)]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(1.0, 1.0, 1e-7, 0.0)]).unwrap();
     /// assert!(matches!(u.classify_within(1e-6).kind, DevelopableKind::Pencil(_)));
     /// assert!(!matches!(u.classify().kind, DevelopableKind::Pencil(_)));
     /// ```
@@ -117,7 +117,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// use developable::{DevelopableKind, DualBezier, PlaneCurve};
     /// use glam::DVec4;
     /// // Planes through (0, 0, 1), one of them missing it by 1e-9.
-    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 1.0, -1.0),
+    /// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 1.0, -1.0),
     ///     DVec4::new(0.0, 1.0, 1.0, -1.0), DVec4::new(-1.0, 0.0, 1.0, -1.0 + 1e-9),
     ///     DVec4::new(0.0, -1.0, 1.0, -1.0)]).unwrap();
     /// assert!(matches!(u.classify_with_size(1.0, 1e-6).kind, DevelopableKind::Cone(_)));
@@ -183,7 +183,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// ```
     /// use developable::prelude::*;
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
+    /// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
     ///     DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
     /// let c = u.section(Plane::XY).unwrap();
     /// assert_eq!(c.degree(), 2);
@@ -201,7 +201,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// ```
     /// use developable::prelude::*;
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+    /// let u = DualBezier::new(vec![DVec4::X, DVec4::Y]).unwrap();
     /// let lines = u.section_lines(Plane::XY).unwrap();
     /// assert_eq!((lines.control.len(), lines.frames.len()), (2, 1));
     /// assert!(lines.control[0].lies_in(Plane::XY) && lines.control[0].lies_in(Plane::YZ));
@@ -235,7 +235,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// use developable::prelude::*;
     /// use glam::{DVec3, DVec4};
     /// // The osculating planes of the twisted cubic (t, t², t³).
-    /// let u = DualBezier::try_new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
+    /// let u = DualBezier::new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
     ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0)]).unwrap();
     /// let r = u.line_of_regression().unwrap();
     /// let p = r.point(0.5).unwrap();
@@ -277,12 +277,12 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// ```
     /// use developable::prelude::*;
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
+    /// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
     ///     DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::new(-0.3, -1.0, 0.5, -1.2)]).unwrap();
     /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap(); // z = 0.5
     /// let s = u.to_tensor_product(Plane::XY, beta).unwrap();
     /// assert_eq!(s.degrees(), (4, 1));
-    /// let x = Point::try_from_homogeneous(s.eval_homogeneous(0.3, 0.6).unwrap()).unwrap();
+    /// let x = Point::from_homogeneous(s.eval_homogeneous(0.3, 0.6).unwrap()).unwrap();
     /// assert!(u.eval(0.3).unwrap().contains(x) && u.generator(0.3).unwrap().contains(x));
     /// ```
     fn to_tensor_product(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
@@ -297,7 +297,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// ```
     /// use developable::prelude::*;
     /// use glam::DVec4;
-    /// let u = DualBezier::try_new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
+    /// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
     ///     DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
     /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
     /// let three = Conversion { ratio: 3.0, ..Conversion::default() };
@@ -342,7 +342,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// use glam::DVec4;
     /// // The tangent surface of the twisted cubic (t, t², t³), t ∈ [0, 1]:
     /// // between z = −1 and z = 2 its line of regression (z = t³) is inside the patch.
-    /// let u = DualBezier::try_new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
+    /// let u = DualBezier::new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
     ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0)]).unwrap();
     /// let (low, high) = (Plane::from_equation(0.0, 0.0, 1.0, 1.0).unwrap(),
     ///     Plane::from_equation(0.0, 0.0, 1.0, -2.0).unwrap());
@@ -365,7 +365,7 @@ mod tests {
     use crate::{DualBSpline, DualBezier, Element, KnotVector, RationalCurve, ReferencePlane};
 
     fn cubic() -> DualBezier {
-        DualBezier::try_new(vec![
+        DualBezier::new(vec![
             DVec4::new(1.0, 0.0, 0.2, -1.0),
             DVec4::new(0.3, 1.0, 0.0, -1.0),
             DVec4::new(-1.0, 0.1, 0.4, -1.0),
@@ -435,13 +435,13 @@ mod tests {
             );
         }
         // A pencil has no point of regression.
-        let pencil = DualBezier::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+        let pencil = DualBezier::new(vec![DVec4::X, DVec4::Y]).unwrap();
         assert!(matches!(
             pencil.regression_point(0.5),
             Err(Error::Degree { .. })
         ));
         // Two equal consecutive planes: no generator at t = 0.
-        let flat = DualBezier::try_new(vec![DVec4::X, DVec4::X, DVec4::Y]).unwrap();
+        let flat = DualBezier::new(vec![DVec4::X, DVec4::X, DVec4::Y]).unwrap();
         assert_eq!(
             flat.generator(0.0).unwrap_err(),
             Error::Degenerate {

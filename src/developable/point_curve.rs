@@ -139,7 +139,7 @@ mod tests {
             assert!(u.eval(t).unwrap().coincides(c.osculating_plane(t).unwrap()));
         }
         // A conic is planar: degree 2 has no osculating developable.
-        let conic = BezierCurve::try_new(vec![
+        let conic = BezierCurve::new(vec![
             DVec4::W,
             DVec4::new(1.0, 0.0, 0.0, 1.0),
             DVec4::new(1.0, 1.0, 0.0, 1.0),

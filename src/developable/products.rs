@@ -144,7 +144,7 @@ pub(crate) fn join_spans_raw<C: CurveForm>(
         }
     }
     knots.extend(std::iter::repeat_n(b, degree + 1));
-    let knots = KnotVector::try_new(knots, degree)?;
+    let knots = KnotVector::new(degree, knots)?;
     let mut pieces = Vec::new();
     // One common factor for all spans keeps the joined curve continuous.
     let common = common_factor(curve.control_vectors());

@@ -26,7 +26,7 @@ pub(crate) fn section_lines_of<E: Element>(
     gamma: E,
 ) -> Result<SectionLines, Error> {
     let line = |v: glam::DVec4, index: usize| {
-        let e = E::try_from_vector(v)?;
+        let e = E::from_vector(v)?;
         E::line_of(e, gamma).ok_or(Error::DegenerateElement {
             what: ElementDefect::SectionPlaneCoincides,
             index,
@@ -133,8 +133,8 @@ impl crate::DualBSpline {
     /// ```
     /// use developable::{DualBSpline, KnotVector, Plane, PlaneCurve};
     /// use glam::DVec4;
-    /// let knots = KnotVector::try_new(vec![0., 0., 0., 0.5, 0.5, 1., 1., 1.], 2).unwrap();
-    /// let u = DualBSpline::try_new(knots, vec![DVec4::new(1.0, 0.0, 0.2, -1.0),
+    /// let knots = KnotVector::new(2, vec![0., 0., 0., 0.5, 0.5, 1., 1., 1.]).unwrap();
+    /// let u = DualBSpline::new(knots, vec![DVec4::new(1.0, 0.0, 0.2, -1.0),
     ///     DVec4::new(0.3, 1.0, 0.0, -1.0), DVec4::new(-1.0, 0.1, 0.4, -1.0),
     ///     DVec4::new(-0.2, -1.0, 0.3, -1.0), DVec4::new(0.5, -0.5, 0.1, -1.0)]).unwrap();
     /// assert!(u.section(Plane::XY).is_err());

@@ -155,8 +155,8 @@ use approx::assert_relative_eq;
 use developable::Point;
 use glam::{DVec3, DVec4};
 let x = DVec4::new(0.3, -1.7, 2.9, 0.1);
-let p = Point::try_from_homogeneous(x).unwrap();
-let q = Point::try_from_homogeneous(-3.7e-150 * x).unwrap();
+let p = Point::from_homogeneous(x).unwrap();
+let q = Point::from_homogeneous(-3.7e-150 * x).unwrap();
 assert_relative_eq!(p, q);
 // Both represent the same Cartesian point.
 assert!((p.to_cartesian().unwrap() - q.to_cartesian().unwrap()).length() < 1e-13);
@@ -271,7 +271,7 @@ mod tests {
     }
 
     fn point(v: DVec4) -> Point {
-        Point::try_from_homogeneous(v).unwrap()
+        Point::from_homogeneous(v).unwrap()
     }
 
     #[test]
@@ -307,8 +307,8 @@ mod tests {
     fn sign_and_kind() {
         let v = DVec4::new(1.0, -2.0, 3.0, 0.5);
         assert!(point(v).abs_diff_eq(&point(-v), 0.0));
-        let h = Plane::try_from_homogeneous(v).unwrap();
-        assert!(h.relative_eq(&Plane::try_from_homogeneous(-7.0 * v).unwrap(), 0.0, 1e-15));
+        let h = Plane::from_homogeneous(v).unwrap();
+        assert!(h.relative_eq(&Plane::from_homogeneous(-7.0 * v).unwrap(), 0.0, 1e-15));
         // Mixed signs per coordinate are not a common factor.
         let w = DVec4::new(1.0, 2.0, 3.0, 0.5);
         assert!(!point(v).abs_diff_eq(&point(w), 1e-3));

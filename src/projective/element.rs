@@ -83,10 +83,10 @@ pub trait Element: Copy + Debug + PartialEq + sealed::Sealed + 'static {
     /// ```
     /// use developable::{Element, Point};
     /// use glam::DVec4;
-    /// assert_eq!(<Point as Element>::try_from_vector(DVec4::W).unwrap(), Point::ORIGIN);
-    /// assert!(<Point as Element>::try_from_vector(DVec4::ZERO).is_err());
+    /// assert_eq!(<Point as Element>::from_vector(DVec4::W).unwrap(), Point::ORIGIN);
+    /// assert!(<Point as Element>::from_vector(DVec4::ZERO).is_err());
     /// ```
-    fn try_from_vector(v: DVec4) -> Result<Self, Error>;
+    fn from_vector(v: DVec4) -> Result<Self, Error>;
 
     /// The action of a projective map on a vector of this kind.
     ///
@@ -185,8 +185,8 @@ impl Element for Point {
         self.homogeneous()
     }
 
-    fn try_from_vector(v: DVec4) -> Result<Self, Error> {
-        Point::try_from_homogeneous(v)
+    fn from_vector(v: DVec4) -> Result<Self, Error> {
+        Point::from_homogeneous(v)
     }
 
     #[inline]
@@ -208,8 +208,8 @@ impl Element for Plane {
         self.homogeneous()
     }
 
-    fn try_from_vector(v: DVec4) -> Result<Self, Error> {
-        Plane::try_from_homogeneous(v)
+    fn from_vector(v: DVec4) -> Result<Self, Error> {
+        Plane::from_homogeneous(v)
     }
 
     #[inline]

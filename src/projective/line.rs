@@ -123,7 +123,7 @@ impl Line {
     /// ```
     #[must_use]
     pub fn from_points(p: Point, q: Point) -> Option<Line> {
-        let (p, q) = (p.normalized().homogeneous(), q.normalized().homogeneous());
+        let (p, q) = (p.unit_vector().homogeneous(), q.unit_vector().homogeneous());
         let d = p.w * q.truncate() - q.w * p.truncate();
         let m = p.truncate().cross(q.truncate());
         Line::checked(d, m, 1.0)
@@ -139,7 +139,7 @@ impl Line {
     /// ```
     #[must_use]
     pub fn from_planes(u: Plane, v: Plane) -> Option<Line> {
-        let (u, v) = (u.normalized().homogeneous(), v.normalized().homogeneous());
+        let (u, v) = (u.unit_vector().homogeneous(), v.unit_vector().homogeneous());
         let d = u.truncate().cross(v.truncate());
         let m = u.w * v.truncate() - v.w * u.truncate();
         Line::checked(d, m, 1.0)
@@ -290,10 +290,10 @@ impl Line {
     /// ```
     #[must_use]
     pub fn join(self, point: Point) -> Option<Plane> {
-        let x = point.normalized().homogeneous();
+        let x = point.unit_vector().homogeneous();
         let v = join_vectors(self.direction, self.moment, x);
         (v.length() > DEPENDENCE_TOLERANCE * self.norm())
-            .then(|| Plane::try_from_homogeneous(v).ok())
+            .then(|| Plane::from_homogeneous(v).ok())
             .flatten()
     }
 
@@ -310,10 +310,10 @@ impl Line {
     /// ```
     #[must_use]
     pub fn meet(self, plane: Plane) -> Option<Point> {
-        let v = plane.normalized().homogeneous();
+        let v = plane.unit_vector().homogeneous();
         let x = join_vectors(self.moment, self.direction, v);
         (x.length() > DEPENDENCE_TOLERANCE * self.norm())
-            .then(|| Point::try_from_homogeneous(x).ok())
+            .then(|| Point::from_homogeneous(x).ok())
             .flatten()
     }
 
@@ -345,7 +345,7 @@ impl Line {
     /// ```
     #[must_use]
     pub fn contains(self, point: Point) -> bool {
-        let x = point.normalized().homogeneous();
+        let x = point.unit_vector().homogeneous();
         let v = join_vectors(self.direction, self.moment, x);
         v.length() <= INCIDENCE_TOLERANCE * self.norm()
     }
@@ -359,7 +359,7 @@ impl Line {
     /// ```
     #[must_use]
     pub fn lies_in(self, plane: Plane) -> bool {
-        let v = plane.normalized().homogeneous();
+        let v = plane.unit_vector().homogeneous();
         let x = join_vectors(self.moment, self.direction, v);
         x.length() <= INCIDENCE_TOLERANCE * self.norm()
     }
@@ -416,8 +416,8 @@ impl Line {
     pub fn points(self) -> (Point, Point) {
         let (p, q) = dual_pair(self.direction, self.moment);
         (
-            Point::try_from_homogeneous(p).unwrap_or(Point::ORIGIN),
-            Point::try_from_homogeneous(q).unwrap_or(Point::ORIGIN),
+            Point::from_homogeneous(p).unwrap_or(Point::ORIGIN),
+            Point::from_homogeneous(q).unwrap_or(Point::ORIGIN),
         )
     }
 
@@ -435,8 +435,8 @@ impl Line {
     pub fn planes(self) -> (Plane, Plane) {
         let (u, v) = dual_pair(self.moment, self.direction);
         (
-            Plane::try_from_homogeneous(u).unwrap_or(Plane::AT_INFINITY),
-            Plane::try_from_homogeneous(v).unwrap_or(Plane::AT_INFINITY),
+            Plane::from_homogeneous(u).unwrap_or(Plane::AT_INFINITY),
+            Plane::from_homogeneous(v).unwrap_or(Plane::AT_INFINITY),
         )
     }
 

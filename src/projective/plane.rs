@@ -59,7 +59,7 @@ impl TryFrom<DVec4> for Plane {
 
     /// Validates a homogeneous vector (finite, non-zero).
     fn try_from(v: DVec4) -> Result<Self, Error> {
-        Plane::try_from_homogeneous(v)
+        Plane::from_homogeneous(v)
     }
 }
 
@@ -85,10 +85,10 @@ impl Plane {
     /// ```
     /// use developable::Plane;
     /// use glam::DVec4;
-    /// assert_eq!(Plane::try_from_homogeneous(DVec4::W).unwrap(), Plane::AT_INFINITY);
-    /// assert!(Plane::try_from_homogeneous(DVec4::ZERO).is_err());
+    /// assert_eq!(Plane::from_homogeneous(DVec4::W).unwrap(), Plane::AT_INFINITY);
+    /// assert!(Plane::from_homogeneous(DVec4::ZERO).is_err());
     /// ```
-    pub fn try_from_homogeneous(v: DVec4) -> Result<Plane, Error> {
+    pub fn from_homogeneous(v: DVec4) -> Result<Plane, Error> {
         check_homogeneous(v, 0)?;
         Ok(Plane(v))
     }
@@ -100,7 +100,7 @@ impl Plane {
     /// assert_eq!(Plane::from_equation(0.0, 0.0, 1.0, 0.0).unwrap(), Plane::XY);
     /// ```
     pub fn from_equation(a: f64, b: f64, c: f64, d: f64) -> Result<Plane, Error> {
-        Plane::try_from_homogeneous(DVec4::new(a, b, c, d))
+        Plane::from_homogeneous(DVec4::new(a, b, c, d))
     }
 
     /// The plane through the Cartesian point p with normal n:
@@ -119,7 +119,7 @@ impl Plane {
                 at: crate::Index::Element(0),
             });
         }
-        Plane::try_from_homogeneous(normal.extend(-normal.dot(point)))
+        Plane::from_homogeneous(normal.extend(-normal.dot(point)))
     }
 
     /// The plane through three points, `None` if they are collinear
@@ -178,11 +178,11 @@ impl Plane {
     ///
     /// ```
     /// use developable::Plane;
-    /// let h = Plane::from_equation(0.0, 3.0, 0.0, 4.0).unwrap().normalized();
+    /// let h = Plane::from_equation(0.0, 3.0, 0.0, 4.0).unwrap().unit_vector();
     /// assert!((h.homogeneous().length() - 1.0).abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn normalized(self) -> Plane {
+    pub fn unit_vector(self) -> Plane {
         let v = self.0 / self.0.abs().max_element();
         Plane(v / v.length())
     }
@@ -193,11 +193,11 @@ impl Plane {
     ///
     /// ```
     /// use developable::Plane;
-    /// let h = Plane::from_equation(0.0, 0.0, -2.0, 4.0).unwrap().unit().unwrap(); // z = 2
+    /// let h = Plane::from_equation(0.0, 0.0, -2.0, 4.0).unwrap().hesse_form().unwrap(); // z = 2
     /// assert_eq!(h.homogeneous(), glam::DVec4::new(0.0, 0.0, -1.0, 2.0));
     /// ```
     #[must_use]
-    pub fn unit(self) -> Option<Plane> {
+    pub fn hesse_form(self) -> Option<Plane> {
         if self.is_at_infinity() {
             return None;
         }
@@ -255,7 +255,7 @@ impl Plane {
     /// ```
     #[must_use]
     pub fn signed_distance(self, point: Point) -> Option<f64> {
-        let unit = self.unit()?;
+        let unit = self.hesse_form()?;
         let c = point.to_cartesian()?;
         Some(unit.0.dot(c.extend(1.0)))
     }
@@ -282,7 +282,7 @@ impl Plane {
     /// ```
     #[must_use]
     pub fn bisectors(self, other: Plane) -> Option<[Plane; 2]> {
-        let (a, b) = (self.unit()?.0, other.unit()?.0);
+        let (a, b) = (self.hesse_form()?.0, other.hesse_form()?.0);
         let (s, d) = (a + b, a - b);
         let tiny = |v: DVec4| v.length() <= DEPENDENCE_TOLERANCE * a.length().max(b.length());
         if tiny(s) || tiny(d) {

@@ -61,7 +61,7 @@ use crate::error::check_homogeneous;
 /// use developable::{Element, Point};
 /// use glam::DVec4;
 /// let x = DVec4::new(1.0, 2.0, 3.0, 1.0);
-/// let (p, q) = (Point::try_from_homogeneous(x).unwrap(), Point::try_from_homogeneous(2.0 * x).unwrap());
+/// let (p, q) = (Point::from_homogeneous(x).unwrap(), Point::from_homogeneous(2.0 * x).unwrap());
 /// assert_ne!(p, q); // different vectors …
 /// assert_relative_eq!(p, q); // … of the same point
 /// assert!(p.coincides(q));
@@ -80,7 +80,7 @@ impl TryFrom<DVec4> for Point {
 
     /// Validates a homogeneous vector (finite, non-zero).
     fn try_from(v: DVec4) -> Result<Self, Error> {
-        Point::try_from_homogeneous(v)
+        Point::from_homogeneous(v)
     }
 }
 
@@ -100,10 +100,10 @@ impl Point {
     /// ```
     /// use developable::{Error, Index, Point};
     /// use glam::DVec4;
-    /// assert!(Point::try_from_homogeneous(DVec4::new(0.0, 0.0, 1.0, 0.0)).unwrap().is_at_infinity());
-    /// assert_eq!(Point::try_from_homogeneous(DVec4::ZERO), Err(Error::ZeroVector { at: Index::Element(0) }));
+    /// assert!(Point::from_homogeneous(DVec4::new(0.0, 0.0, 1.0, 0.0)).unwrap().is_at_infinity());
+    /// assert_eq!(Point::from_homogeneous(DVec4::ZERO), Err(Error::ZeroVector { at: Index::Element(0) }));
     /// ```
-    pub fn try_from_homogeneous(v: DVec4) -> Result<Point, Error> {
+    pub fn from_homogeneous(v: DVec4) -> Result<Point, Error> {
         check_homogeneous(v, 0)?;
         Ok(Point(v))
     }
@@ -117,7 +117,7 @@ impl Point {
     /// assert!(Point::from_cartesian(DVec3::new(f64::NAN, 0.0, 0.0)).is_err());
     /// ```
     pub fn from_cartesian(p: DVec3) -> Result<Point, Error> {
-        Point::try_from_homogeneous(p.extend(1.0))
+        Point::from_homogeneous(p.extend(1.0))
     }
 
     /// The weighted point (ω·p, ω) of a Cartesian point p with weight ω
@@ -132,7 +132,7 @@ impl Point {
     /// assert!(Point::from_weighted(DVec3::X, 0.0).is_err());
     /// ```
     pub fn from_weighted(p: DVec3, weight: f64) -> Result<Point, Error> {
-        Point::try_from_homogeneous((p * weight).extend(weight))
+        Point::from_homogeneous((p * weight).extend(weight))
     }
 
     /// The point at infinity (d, 0) in direction d.
@@ -144,7 +144,7 @@ impl Point {
     /// assert!(d.is_at_infinity() && d.to_cartesian().is_none());
     /// ```
     pub fn at_infinity(direction: DVec3) -> Result<Point, Error> {
-        Point::try_from_homogeneous(direction.extend(0.0))
+        Point::from_homogeneous(direction.extend(0.0))
     }
 
     /// The homogeneous vector.
@@ -181,7 +181,7 @@ impl Point {
     /// use developable::Point;
     /// use glam::DVec4;
     /// assert!(!Point::ORIGIN.is_at_infinity());
-    /// assert!(Point::try_from_homogeneous(DVec4::new(1.0, 0.0, 0.0, 1e-15)).unwrap().is_at_infinity());
+    /// assert!(Point::from_homogeneous(DVec4::new(1.0, 0.0, 0.0, 1e-15)).unwrap().is_at_infinity());
     /// ```
     #[must_use]
     pub fn is_at_infinity(self) -> bool {
@@ -195,7 +195,7 @@ impl Point {
     /// ```
     /// use developable::Point;
     /// use glam::{DVec3, DVec4};
-    /// let p = Point::try_from_homogeneous(DVec4::new(2.0, 4.0, 6.0, 2.0)).unwrap();
+    /// let p = Point::from_homogeneous(DVec4::new(2.0, 4.0, 6.0, 2.0)).unwrap();
     /// assert_eq!(p.to_cartesian(), Some(DVec3::new(1.0, 2.0, 3.0)));
     /// assert_eq!(Point::at_infinity(DVec3::X).unwrap().to_cartesian(), None);
     /// ```
@@ -213,11 +213,11 @@ impl Point {
     /// ```
     /// use developable::Point;
     /// use glam::DVec3;
-    /// let p = Point::from_weighted(DVec3::new(3.0, 0.0, 4.0), 10.0).unwrap().normalized();
+    /// let p = Point::from_weighted(DVec3::new(3.0, 0.0, 4.0), 10.0).unwrap().unit_vector();
     /// assert!((p.homogeneous().length() - 1.0).abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn normalized(self) -> Point {
+    pub fn unit_vector(self) -> Point {
         // A finite non-zero vector may still overflow `length`: rescale first.
         let v = self.0 / self.0.abs().max_element();
         Point(v / v.length())
@@ -271,12 +271,12 @@ mod tests {
 
     #[test]
     fn constructors_validate() {
-        assert!(Point::try_from_homogeneous(DVec4::new(f64::INFINITY, 0.0, 0.0, 1.0)).is_err());
+        assert!(Point::from_homogeneous(DVec4::new(f64::INFINITY, 0.0, 0.0, 1.0)).is_err());
         assert!(Point::from_weighted(DVec3::ONE, f64::NAN).is_err());
         assert!(Point::at_infinity(DVec3::ZERO).is_err());
-        let huge = Point::try_from_homogeneous(DVec4::splat(1e300)).unwrap();
-        assert!(huge.normalized().homogeneous().is_finite());
-        let tiny = Point::try_from_homogeneous(DVec4::new(1.0, 1.0, 1.0, 1e-300)).unwrap();
+        let huge = Point::from_homogeneous(DVec4::splat(1e300)).unwrap();
+        assert!(huge.unit_vector().homogeneous().is_finite());
+        let tiny = Point::from_homogeneous(DVec4::new(1.0, 1.0, 1.0, 1e-300)).unwrap();
         assert!(tiny.to_cartesian().is_none());
     }
 }

@@ -59,9 +59,9 @@ fn normalized(m: DMat4) -> DMat4 {
 
 impl TryFrom<DMat4> for Projectivity {
     type Error = Error;
-    /// See [`Projectivity::try_new`].
+    /// See [`Projectivity::new`].
     fn try_from(m: DMat4) -> Result<Self, Error> {
-        Projectivity::try_new(m)
+        Projectivity::new(m)
     }
 }
 
@@ -91,10 +91,10 @@ impl Projectivity {
     /// use developable::{Error, Projectivity};
     /// use glam::{DMat4, DVec4};
     /// let m = DMat4::from_cols(DVec4::X, DVec4::Y, DVec4::Z, DVec4::new(0.0, 0.0, 1.0, 0.0));
-    /// assert!(matches!(Projectivity::try_new(m), Err(Error::SingularMatrix { .. })));
-    /// assert!(Projectivity::try_new(DMat4::from_diagonal(DVec4::new(1.0, 2.0, 3.0, 4.0))).is_ok());
+    /// assert!(matches!(Projectivity::new(m), Err(Error::SingularMatrix { .. })));
+    /// assert!(Projectivity::new(DMat4::from_diagonal(DVec4::new(1.0, 2.0, 3.0, 4.0))).is_ok());
     /// ```
-    pub fn try_new(matrix: DMat4) -> Result<Projectivity, Error> {
+    pub fn new(matrix: DMat4) -> Result<Projectivity, Error> {
         for (i, col) in [matrix.x_axis, matrix.y_axis, matrix.z_axis, matrix.w_axis]
             .into_iter()
             .enumerate()
@@ -145,7 +145,7 @@ impl Projectivity {
     /// assert_eq!(t.apply_point(Point::ORIGIN).to_cartesian(), Some(DVec3::new(1.0, 2.0, 3.0)));
     /// ```
     pub fn translation(t: DVec3) -> Result<Projectivity, Error> {
-        Projectivity::try_new(DMat4::from_translation(t))
+        Projectivity::new(DMat4::from_translation(t))
     }
 
     /// The rotation by `angle` radians about an axis through the origin.
@@ -163,7 +163,7 @@ impl Projectivity {
         let axis = axis.try_normalize().ok_or(Error::ZeroVector {
             at: crate::Index::Element(0),
         })?;
-        Projectivity::try_new(DMat4::from_axis_angle(axis, angle))
+        Projectivity::new(DMat4::from_axis_angle(axis, angle))
     }
 
     /// The scaling by the factors s (error if one is zero).
@@ -177,7 +177,7 @@ impl Projectivity {
     /// assert!(Projectivity::scale(DVec3::new(1.0, 0.0, 1.0)).is_err());
     /// ```
     pub fn scale(s: DVec3) -> Result<Projectivity, Error> {
-        Projectivity::try_new(DMat4::from_scale(s))
+        Projectivity::new(DMat4::from_scale(s))
     }
 
     /// The matrix M.
@@ -304,7 +304,7 @@ impl Projectivity {
         } else {
             E::map_vector(self, super::rescaled(v))
         };
-        E::try_from_vector(image).unwrap_or(element)
+        E::from_vector(image).unwrap_or(element)
     }
 }
 
@@ -321,7 +321,7 @@ mod tests {
             DVec4::new(0.5, 0.0, 2.0, 0.2),
             DVec4::new(0.0, 1.0, 0.0, 1.0),
         );
-        let map = Projectivity::try_new(m).unwrap();
+        let map = Projectivity::new(m).unwrap();
         let p = Point::from_cartesian(DVec3::new(1.0, 2.0, 0.0)).unwrap();
         assert!(map.apply_plane(Plane::XY).contains(map.apply_point(p)));
         let back = map.then(&map.inverse());
@@ -330,13 +330,10 @@ mod tests {
 
     #[test]
     fn bad_matrices() {
-        assert!(Projectivity::try_new(DMat4::ZERO).is_err());
+        assert!(Projectivity::new(DMat4::ZERO).is_err());
         let mut m = DMat4::IDENTITY;
         m.x_axis.x = f64::NAN;
-        assert!(matches!(
-            Projectivity::try_new(m),
-            Err(Error::NonFinite { .. })
-        ));
+        assert!(matches!(Projectivity::new(m), Err(Error::NonFinite { .. })));
         assert!(Projectivity::rotation(DVec3::ZERO, 1.0).is_err());
         assert!(Projectivity::rotation(DVec3::X, f64::INFINITY).is_err());
     }

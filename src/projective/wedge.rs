@@ -65,7 +65,7 @@ pub fn wedge<E: Element>(a: E, b: E, c: E) -> Option<E::Dual> {
     if !(k.length() > DEPENDENCE_TOLERANCE * scale) {
         return None;
     }
-    E::Dual::try_from_vector(k).ok()
+    E::Dual::from_vector(k).ok()
 }
 
 /// The exact multilinear triple wedge K = A∧B∧C of three homogeneous
@@ -104,7 +104,7 @@ pub fn wedge<E: Element>(a: E, b: E, c: E) -> Option<E::Dual> {
 /// // K·X is the determinant [A, B, C, X]: zero on the plane x + y + z = 1 …
 /// let x = p(0.5, 0.25, 0.25);
 /// assert!(k.dot(x).abs() < 1e-15);
-/// assert!(Plane::try_from_homogeneous(k).unwrap().contains(Point::try_from_homogeneous(x).unwrap()));
+/// assert!(Plane::from_homogeneous(k).unwrap().contains(Point::from_homogeneous(x).unwrap()));
 /// // … and the volume form elsewhere: det[A, B, C, origin].
 /// assert_eq!(k.dot(DVec4::W), DMat4::from_cols(a, b, c, DVec4::W).determinant());
 /// // Linear in each input, unlike `wedge`.
@@ -165,12 +165,12 @@ mod tests {
         assert_eq!(wedge_homogeneous(c, a, b), Some(k));
         // The rescaling wedge gives the same element, not the same vector.
         let p = wedge(
-            Point::try_from_homogeneous(4.0 * a).unwrap(),
-            Point::try_from_homogeneous(b).unwrap(),
-            Point::try_from_homogeneous(c).unwrap(),
+            Point::from_homogeneous(4.0 * a).unwrap(),
+            Point::from_homogeneous(b).unwrap(),
+            Point::from_homogeneous(c).unwrap(),
         )
         .unwrap();
-        assert!(p.coincides(Plane::try_from_homogeneous(k).unwrap()));
+        assert!(p.coincides(Plane::from_homogeneous(k).unwrap()));
         assert!(p.homogeneous() != 4.0 * k);
         // Non-finite input or overflow: None, never a NaN or ∞ inside Some.
         assert_eq!(wedge_homogeneous(1e110 * a, 1e110 * b, 1e110 * c), None);

@@ -641,7 +641,7 @@ mod tests {
 
     /// The net mapped by a function of the homogeneous vectors.
     fn mapped(s: &RationalSurface, f: impl Fn(DVec4) -> DVec4) -> RationalSurface {
-        RationalSurface::try_new(
+        RationalSurface::new(
             s.knots_t().clone(),
             s.knots_u().clone(),
             s.rows()
@@ -706,8 +706,8 @@ mod tests {
             .into_iter()
             .map(|row| vec![row[0], 3.0 * row[1]])
             .collect();
-        let ku = KnotVector::try_new(vec![-1.0, -1.0, 4.0, 4.0], 1).unwrap();
-        let b = RationalSurface::try_new(b.knots_t().clone(), ku, rows).unwrap();
+        let ku = KnotVector::new(1, vec![-1.0, -1.0, 4.0, 4.0]).unwrap();
+        let b = RationalSurface::new(b.knots_t().clone(), ku, rows).unwrap();
         let c = contact(&a, Edge::TEnd, &b, Edge::TStart);
         assert_eq!(c.continuity, Continuity::G1, "{c:?}");
         assert!(
@@ -770,7 +770,7 @@ mod tests {
         // the right half with the row ratio 3 (other generator
         // parameterization): one developable, G¹ across the common generator.
         use crate::{DualBezier, Plane};
-        let u = DualBezier::try_new(vec![
+        let u = DualBezier::new(vec![
             DVec4::new(1.0, 0.0, 0.2, -1.0),
             DVec4::new(0.3, 1.0, 0.0, -1.0),
             DVec4::new(-1.0, 0.1, 0.4, -1.0),
@@ -818,8 +818,7 @@ mod tests {
             DVec4::new(-0.3, -1.0, 0.5, -1.2),
             DVec4::new(0.5, -0.8, 0.3, -1.0),
         ];
-        let spline =
-            DualBSpline::try_new(KnotVector::clamped_uniform(3, 5).unwrap(), planes).unwrap();
+        let spline = DualBSpline::new(KnotVector::clamped_uniform(3, 5).unwrap(), planes).unwrap();
         let plane = |d: f64| Plane::from_equation(0.0, 0.0, 1.0, d).unwrap();
         let up = spline.to_tensor_product(Plane::XY, plane(-0.5)).unwrap();
         let down = spline.to_tensor_product(Plane::XY, plane(0.5)).unwrap();
@@ -914,9 +913,9 @@ mod tests {
             (1.0, -1.0, w),
             (1.0, 0.0, 1.0),
         ];
-        let kt = KnotVector::try_new(
-            vec![0., 0., 0., 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1., 1., 1.],
+        let kt = KnotVector::new(
             2,
+            vec![0., 0., 0., 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1., 1., 1.],
         )
         .unwrap();
         let rows: Vec<Vec<DVec3>> = circle

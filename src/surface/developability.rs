@@ -46,7 +46,7 @@ use crate::{Error, Point, RationalBSpline, RationalCurve};
 /// ```
 /// use developable::{KnotVector, Point, RationalBSpline, developability_defect};
 /// use glam::DVec4;
-/// let line = |a: DVec4, b: DVec4| RationalBSpline::<Point>::try_new(KnotVector::bezier(1).unwrap(), vec![a, b]).unwrap();
+/// let line = |a: DVec4, b: DVec4| RationalBSpline::<Point>::new(KnotVector::bezier(1).unwrap(), vec![a, b]).unwrap();
 /// // z = xy: the rows y = 0 and y = 1 of a bilinear patch are skew lines.
 /// let a = line(DVec4::new(0.0, 0.0, 0.0, 1.0), DVec4::new(1.0, 0.0, 0.0, 1.0));
 /// let b = line(DVec4::new(0.0, 1.0, 0.0, 1.0), DVec4::new(1.0, 1.0, 1.0, 1.0));
@@ -211,7 +211,7 @@ mod tests {
         // A cubic B-spline row and its translate along z, the translate
         // written with one knot inserted and elevated to degree 4: the same
         // cylinder, so developable; the spans of both knot vectors are sampled.
-        let knots = KnotVector::try_new(vec![0., 0., 0., 0., 0.4, 1., 1., 1., 1.], 3).unwrap();
+        let knots = KnotVector::new(3, vec![0., 0., 0., 0., 0.4, 1., 1., 1., 1.]).unwrap();
         let c = vec![
             DVec4::new(0.0, 0.0, 0.0, 1.0),
             DVec4::new(1.0, 2.0, 0.5, 2.0),
@@ -220,8 +220,8 @@ mod tests {
             DVec4::new(4.0, 0.0, 0.0, 1.0),
         ];
         let shift = |v: &DVec4| *v + DVec4::new(0.0, 0.0, v.w, 0.0); // z += 1
-        let a = RationalBSpline::<Point>::try_new(knots.clone(), c.clone()).unwrap();
-        let b = RationalBSpline::<Point>::try_new(knots.clone(), c.iter().map(shift).collect())
+        let a = RationalBSpline::<Point>::new(knots.clone(), c.clone()).unwrap();
+        let b = RationalBSpline::<Point>::new(knots.clone(), c.iter().map(shift).collect())
             .unwrap()
             .insert_knot(0.7)
             .unwrap()
@@ -231,7 +231,7 @@ mod tests {
         assert!(developability_defect(&a, &b).unwrap() < 1e-13);
         let mut moved: Vec<DVec4> = c.iter().map(shift).collect();
         moved[2].y += 0.5;
-        let b = RationalBSpline::<Point>::try_new(knots, moved).unwrap();
+        let b = RationalBSpline::<Point>::new(knots, moved).unwrap();
         assert!(developability_defect(&a, &b).unwrap() > 1e-3);
     }
 
@@ -250,11 +250,11 @@ mod tests {
             DVec4::new(-0.3, -1.0, 0.5, -1.2),
         ];
         let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
-        let bezier = DualBezier::try_new(planes.clone()).unwrap();
+        let bezier = DualBezier::new(planes.clone()).unwrap();
         let mut extended = planes;
         extended.push(DVec4::new(0.5, -0.8, 0.3, -1.0));
         let bspline =
-            DualBSpline::try_new(KnotVector::clamped_uniform(3, 5).unwrap(), extended).unwrap();
+            DualBSpline::new(KnotVector::clamped_uniform(3, 5).unwrap(), extended).unwrap();
         for s in [
             bezier.to_tensor_product(Plane::XY, beta).unwrap(),
             bspline.to_tensor_product(Plane::XY, beta).unwrap(),
@@ -280,7 +280,7 @@ mod tests {
         let s = fixtures::saddle((0.0, 1.0), (0.0, 1.0));
         let (a, b) = (s.column_curve(0).unwrap(), s.column_curve(1).unwrap());
         let scale = |c: &RationalBSpline<Point>, f: f64| {
-            RationalBSpline::<Point>::try_new(
+            RationalBSpline::<Point>::new(
                 c.knots().clone(),
                 c.control_vectors().iter().map(|v| f * *v).collect(),
             )

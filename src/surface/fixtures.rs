@@ -95,8 +95,8 @@ pub(super) fn tangent_surface() -> RationalSurface {
 /// (interior 0.3, 0.7), unclamped u-knots with domain [0, 1] (interior
 /// 0.4), positive non-constant weights, 6 × 4 control points.
 pub(super) fn general() -> RationalSurface {
-    let kt = KnotVector::try_new(vec![0., 0., 0., 0., 0.3, 0.7, 1., 1., 1., 1.], 3).unwrap();
-    let ku = KnotVector::try_new(vec![-1., -0.5, 0., 0.4, 1., 1.5, 2.], 2).unwrap();
+    let kt = KnotVector::new(3, vec![0., 0., 0., 0., 0.3, 0.7, 1., 1., 1., 1.]).unwrap();
+    let ku = KnotVector::new(2, vec![-1., -0.5, 0., 0.4, 1., 1.5, 2.]).unwrap();
     let rows = (0..6)
         .map(|i| {
             (0..4)
@@ -113,7 +113,7 @@ pub(super) fn general() -> RationalSurface {
                 .collect()
         })
         .collect();
-    RationalSurface::try_new(kt, ku, rows).unwrap()
+    RationalSurface::new(kt, ku, rows).unwrap()
 }
 
 /// A bilinear patch whose weight 1 − 2u changes sign: S = (t, −u/(1 − 2u), 0)
@@ -133,9 +133,9 @@ pub(super) fn through_infinity() -> RationalSurface {
 /// 1, 1): the lines (t, 0, 0), (t, 1, 0), (t, 2, t). The first strip is
 /// planar, the second a hyperbolic paraboloid.
 pub(super) fn strips() -> RationalSurface {
-    let ku = KnotVector::try_new(vec![0., 0., 0.5, 1., 1.], 1).unwrap();
+    let ku = KnotVector::new(1, vec![0., 0., 0.5, 1., 1.]).unwrap();
     let p = |x: f64, y: f64, z: f64| DVec4::new(x, y, z, 1.0);
-    RationalSurface::try_new(
+    RationalSurface::new(
         KnotVector::bezier(1).unwrap(),
         ku,
         vec![

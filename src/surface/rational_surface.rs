@@ -62,7 +62,7 @@ pub struct RationalSurface {
 }
 
 /// The serialized form of a [`RationalSurface`]: knot vectors and
-/// `rows[i][j]` as in [`RationalSurface::try_new`].
+/// `rows[i][j]` as in [`RationalSurface::new`].
 #[cfg(feature = "serde")]
 #[derive(serde::Serialize, serde::Deserialize)]
 struct RawSurface {
@@ -75,7 +75,7 @@ struct RawSurface {
 impl TryFrom<RawSurface> for RationalSurface {
     type Error = Error;
     fn try_from(r: RawSurface) -> Result<Self, Error> {
-        RationalSurface::try_new(r.knots_t, r.knots_u, r.rows)
+        RationalSurface::new(r.knots_t, r.knots_u, r.rows)
     }
 }
 
@@ -105,14 +105,14 @@ impl RationalSurface {
     /// let (kt, ku) = (KnotVector::clamped_uniform(2, 4).unwrap(), KnotVector::bezier(1).unwrap());
     /// let rows: Vec<Vec<DVec4>> = (0..4).map(|i| vec![DVec4::new(i as f64, 0.0, 0.0, 1.0),
     ///     DVec4::new(i as f64, 1.0, 0.0, 1.0)]).collect();
-    /// let s = RationalSurface::try_new(kt.clone(), ku.clone(), rows.clone()).unwrap();
+    /// let s = RationalSurface::new(kt.clone(), ku.clone(), rows.clone()).unwrap();
     /// // A planar net gives a planar surface: z = 0 everywhere.
     /// assert_eq!(s.point(0.37, 0.5).unwrap().z, 0.0);
     /// let mut bad = rows;
     /// bad[2][1] = DVec4::ZERO;
-    /// assert_eq!(RationalSurface::try_new(kt, ku, bad).unwrap_err(), Error::ZeroVector { at: Index::Net { i: 2, j: 1 } });
+    /// assert_eq!(RationalSurface::new(kt, ku, bad).unwrap_err(), Error::ZeroVector { at: Index::Net { i: 2, j: 1 } });
     /// ```
-    pub fn try_new(
+    pub fn new(
         knots_t: KnotVector,
         knots_u: KnotVector,
         rows: Vec<Vec<DVec4>>,
@@ -159,7 +159,7 @@ impl RationalSurface {
     }
 
     /// A rational Bézier patch of degrees (`rows.len()` − 1,
-    /// `rows[0].len()` − 1) over [0, 1]²: [`RationalSurface::try_new`] with
+    /// `rows[0].len()` − 1) over [0, 1]²: [`RationalSurface::new`] with
     /// the knot vectors [`KnotVector::bezier`]. Errors for fewer than two
     /// rows or columns, ragged rows, a degree above
     /// [`MAX_DEGREE`](crate::MAX_DEGREE), or a bad point.
@@ -186,7 +186,7 @@ impl RationalSurface {
             min: 2,
             found: 0,
         })?;
-        Self::try_new(KnotVector::bezier(p)?, KnotVector::bezier(q)?, rows)
+        Self::new(KnotVector::bezier(p)?, KnotVector::bezier(q)?, rows)
     }
 
     /// The degrees (p, q) in t and u.
@@ -208,7 +208,7 @@ impl RationalSurface {
     /// ```
     /// use developable::{KnotVector, RationalSurface};
     /// use glam::DVec4;
-    /// let s = RationalSurface::try_new(KnotVector::clamped_uniform(2, 5).unwrap(),
+    /// let s = RationalSurface::new(KnotVector::clamped_uniform(2, 5).unwrap(),
     ///     KnotVector::bezier(1).unwrap(), vec![vec![DVec4::W; 2]; 5]).unwrap();
     /// assert_eq!(s.control_counts(), (5, 2));
     /// ```
@@ -251,8 +251,8 @@ impl RationalSurface {
     /// ```
     /// use developable::{KnotVector, RationalSurface};
     /// use glam::DVec4;
-    /// let kt = KnotVector::try_new(vec![0., 1., 2., 3.], 1).unwrap();
-    /// let s = RationalSurface::try_new(kt, KnotVector::bezier(1).unwrap(), vec![vec![DVec4::W; 2]; 2]).unwrap();
+    /// let kt = KnotVector::new(1, vec![0., 1., 2., 3.]).unwrap();
+    /// let s = RationalSurface::new(kt, KnotVector::bezier(1).unwrap(), vec![vec![DVec4::W; 2]; 2]).unwrap();
     /// assert_eq!(s.domain_t(), (1.0, 2.0));
     /// ```
     #[inline]
@@ -266,8 +266,8 @@ impl RationalSurface {
     /// ```
     /// use developable::{KnotVector, RationalSurface};
     /// use glam::DVec4;
-    /// let ku = KnotVector::try_new(vec![-1., -1., 4., 4.], 1).unwrap();
-    /// let s = RationalSurface::try_new(KnotVector::bezier(1).unwrap(), ku, vec![vec![DVec4::W; 2]; 2]).unwrap();
+    /// let ku = KnotVector::new(1, vec![-1., -1., 4., 4.]).unwrap();
+    /// let s = RationalSurface::new(KnotVector::bezier(1).unwrap(), ku, vec![vec![DVec4::W; 2]; 2]).unwrap();
     /// assert_eq!(s.domain_u(), (-1.0, 4.0));
     /// ```
     #[inline]
@@ -296,7 +296,7 @@ impl RationalSurface {
         self.net.get(j * nt + i).copied()
     }
 
-    /// The control net in the layout of [`RationalSurface::try_new`]:
+    /// The control net in the layout of [`RationalSurface::new`]:
     /// `rows()[i][j]` = `P_ij` (allocates; the surface stores columns).
     ///
     /// ```
@@ -376,7 +376,7 @@ impl RationalSurface {
             index: j,
             count: self.knots_u.control_count(),
         })?;
-        RationalBSpline::try_new(self.knots_t.clone(), column.to_vec())
+        RationalBSpline::new(self.knots_t.clone(), column.to_vec())
     }
 
     /// The homogeneous point X(t, u) = Σᵢ Σⱼ Nᵢᵖ(t)·Nⱼ^q(u)·Pᵢⱼ: de Boor in
@@ -524,8 +524,7 @@ mod tests {
                 assert_eq!(s.column(j).unwrap()[i], *v);
             }
         }
-        let again =
-            RationalSurface::try_new(s.knots_t().clone(), s.knots_u().clone(), rows).unwrap();
+        let again = RationalSurface::new(s.knots_t().clone(), s.knots_u().clone(), rows).unwrap();
         assert_eq!(again, s);
         assert_eq!(s.control_point(nt, 0), None);
         assert_eq!(s.control_point(0, nu), None);
@@ -539,7 +538,7 @@ mod tests {
         let ku = KnotVector::bezier(1).unwrap();
         let good = vec![vec![DVec4::W; 2]; 4];
         assert_eq!(
-            RationalSurface::try_new(kt.clone(), ku.clone(), good[..3].to_vec()).unwrap_err(),
+            RationalSurface::new(kt.clone(), ku.clone(), good[..3].to_vec()).unwrap_err(),
             Error::Count {
                 what: Counted::NetRows,
                 expected: 4,
@@ -549,7 +548,7 @@ mod tests {
         let mut ragged = good.clone();
         ragged[1].push(DVec4::W);
         assert_eq!(
-            RationalSurface::try_new(kt.clone(), ku.clone(), ragged).unwrap_err(),
+            RationalSurface::new(kt.clone(), ku.clone(), ragged).unwrap_err(),
             Error::Count {
                 what: Counted::NetColumns,
                 expected: 2,
@@ -559,7 +558,7 @@ mod tests {
         let mut nan = good.clone();
         nan[3][0].y = f64::NAN;
         assert!(matches!(
-            RationalSurface::try_new(kt.clone(), ku.clone(), nan),
+            RationalSurface::new(kt.clone(), ku.clone(), nan),
             Err(Error::NonFinite {
                 at: crate::Index::Net { i: 3, j: 0 },
                 value
@@ -568,7 +567,7 @@ mod tests {
         let mut inf = good.clone();
         inf[0][1].w = f64::INFINITY;
         assert_eq!(
-            RationalSurface::try_new(kt.clone(), ku.clone(), inf).unwrap_err(),
+            RationalSurface::new(kt.clone(), ku.clone(), inf).unwrap_err(),
             Error::NonFinite {
                 at: crate::Index::Net { i: 0, j: 1 },
                 value: f64::INFINITY
@@ -592,7 +591,7 @@ mod tests {
             Err(Error::Degree { .. })
         ));
         // Points at infinity are valid control points.
-        assert!(RationalSurface::try_new(kt, ku, vec![vec![DVec4::X; 2]; 4]).is_ok());
+        assert!(RationalSurface::new(kt, ku, vec![vec![DVec4::X; 2]; 4]).is_ok());
     }
 
     #[test]

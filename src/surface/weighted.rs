@@ -11,7 +11,7 @@ use crate::{Error, KnotVector, Point};
 impl RationalSurface {
     /// A surface from its knot vectors, Cartesian control points and
     /// weights, `points[i][j]` = pᵢⱼ and `weights[i][j]` = wᵢⱼ (t-index i,
-    /// u-index j, the layout of [`RationalSurface::try_new`]), as a NURBS
+    /// u-index j, the layout of [`RationalSurface::new`]), as a NURBS
     /// importer reads them:
     ///
     /// ```text
@@ -21,12 +21,12 @@ impl RationalSurface {
     /// ([Pottmann & Farin 1995], §5, eq. 12, with the homogeneous control
     /// points written out). Weights may have either sign but not be zero: a
     /// control point at infinity has no Cartesian form (give it
-    /// homogeneously to [`RationalSurface::try_new`]).
+    /// homogeneously to [`RationalSurface::new`]).
     ///
     /// Errors, checked in this order:
     /// * [`Error::Count`] unless `points` has one row per control point of
     ///   `knots_t` and every row one point per control point of `knots_u`
-    ///   (the messages of [`RationalSurface::try_new`]), and `weights` has
+    ///   (the messages of [`RationalSurface::new`]), and `weights` has
     ///   exactly the shape of `points`;
     /// * [`Error::ControlPointNonFinite`] naming (i, j) for a NaN or
     ///   infinite coordinate or weight, or a product wᵢⱼ·pᵢⱼ that overflows;
@@ -71,7 +71,7 @@ impl RationalSurface {
             Counted::NetColumns,
         )?;
         let rows = weighted_rows(points, weights)?;
-        Self::try_new(knots_t, knots_u, rows)
+        Self::new(knots_t, knots_u, rows)
     }
 
     /// A rational Bézier patch from Cartesian control points and weights:
@@ -144,7 +144,7 @@ impl RationalSurface {
         cartesian(self.control_point(i, j)?)
     }
 
-    /// All weights in the layout of [`RationalSurface::try_new`] and
+    /// All weights in the layout of [`RationalSurface::new`] and
     /// [`RationalSurface::rows`]: `weights()[i][j]` =
     /// [`weight(i, j)`](RationalSurface::weight) (allocates).
     /// Together with [`RationalSurface::cartesian_rows`] this is the input
@@ -173,7 +173,7 @@ impl RationalSurface {
     }
 
     /// All Cartesian control points in the layout of
-    /// [`RationalSurface::try_new`] and [`RationalSurface::rows`]:
+    /// [`RationalSurface::new`] and [`RationalSurface::rows`]:
     /// `cartesian_rows()[i][j]` =
     /// [`cartesian_control_point(i, j)`](RationalSurface::cartesian_control_point),
     /// `None` for a control point at infinity (allocates).
@@ -211,7 +211,7 @@ impl RationalSurface {
 /// The Cartesian point of a homogeneous control point, `None` at infinity
 /// (the zero vector cannot occur in a validated net, and is `None` too).
 fn cartesian(v: DVec4) -> Option<DVec3> {
-    Point::try_from_homogeneous(v).ok()?.to_cartesian()
+    Point::from_homogeneous(v).ok()?.to_cartesian()
 }
 
 /// [`Error::Count`] unless `grid` has `rows` rows of `columns` entries.
