@@ -86,9 +86,9 @@ pub mod math {}
 pub struct ReadmeDoctests;
 
 pub use curve::{
-    BSplineCurve, BezierCurve, Continuity, CurveForm, DualBSpline, DualBezier, KnotVector, Level,
-    MAX_DEGREE, PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
-    geometric_continuity,
+    BSplineCurve, BezierCurve, BezierSegment, Continuity, CurveForm, DualBSpline, DualBezier,
+    KnotVector, Level, MAX_DEGREE, PointCurve, RationalBSpline, RationalBezier, RationalCurve,
+    bernstein, geometric_continuity,
 };
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,

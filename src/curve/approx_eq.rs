@@ -279,7 +279,7 @@ impl<E: Element> AbsDiffEq for RationalBSpline<E> {
 /// let b = BezierCurve::from_weighted(&[DVec3::ZERO, DVec3::X, DVec3::Y], &[1.0, 4.0, 1.0]).unwrap();
 /// let s = BSplineCurve::from_bezier(&b);
 /// // Its single Bézier segment is the curve again.
-/// let (_, _, piece) = s.bezier_segments().unwrap().remove(0);
+/// let piece = s.bezier_segments().unwrap().remove(0).curve;
 /// assert_relative_eq!(BSplineCurve::from_bezier(&piece), s);
 /// ```
 impl<E: Element> RelativeEq for RationalBSpline<E> {

@@ -81,6 +81,17 @@ impl<E: Element> From<RationalBezier<E>> for RawBezier {
 /// A rational Bézier curve of points.
 pub type BezierCurve = RationalBezier<Point>;
 /// A rational Bézier curve of planes: a dual Bézier developable.
+///
+/// **Orientation of planes.** The control vectors are homogeneous
+/// coordinates, so the sign of a control plane's vector acts as a weight:
+/// −Dᵢ is the same plane as Dᵢ but gives a different curve of planes, hence
+/// a different surface (as a negative weight does for a rational curve),
+/// and with default frame planes `FrameChoice::Sum` then picks the other
+/// bisector. Orient the planes consistently before building the curve —
+/// [`orient_planes`](crate::orient_planes) turns every normal toward a
+/// point or continues the previous plane's orientation — or give the frame
+/// planes explicitly ([`RationalBezier::from_frames`]), which fixes the
+/// vectors whatever the input signs. See [the notes](crate::math), §8.
 pub type DualBezier = RationalBezier<Plane>;
 
 impl<E: Element> RationalBezier<E> {

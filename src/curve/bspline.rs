@@ -86,9 +86,24 @@ impl<E: Element> From<RationalBSpline<E>> for RawBSpline {
     }
 }
 
+/// One Bézier piece of a B-spline ([`RationalBSpline::bezier_segments`]):
+/// the curve on the span [start, end], in the local parameter
+/// s = (t − start)/(end − start).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BezierSegment<E: Element> {
+    /// Start of the span.
+    pub start: f64,
+    /// End of the span.
+    pub end: f64,
+    /// The curve on the span, over s ∈ [0, 1].
+    pub curve: RationalBezier<E>,
+}
+
 /// A rational B-spline curve of points (a NURBS curve).
 pub type BSplineCurve = RationalBSpline<Point>;
-/// A rational B-spline curve of planes: a dual B-spline developable.
+/// A rational B-spline curve of planes: a dual B-spline developable. The
+/// signs of the control planes' vectors act as weights, as for
+/// [`DualBezier`](crate::DualBezier) (see its "Orientation of planes").
 pub type DualBSpline = RationalBSpline<Plane>;
 
 impl<E: Element> RationalBSpline<E> {
@@ -191,7 +206,7 @@ impl<E: Element> RationalBSpline<E> {
     /// use glam::DVec3;
     /// let c = RationalBSpline::<Point>::from_weighted(KnotVector::clamped_uniform(3, 6).unwrap(),
     ///     &[DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z, DVec3::ONE, DVec3::NEG_X], &[1.0, 2.0, 1.0, 0.5, 1.0, 1.0]).unwrap();
-    /// let pieces: Vec<_> = c.bezier_segments().unwrap().into_iter().map(|(_, _, b)| b).collect();
+    /// let pieces: Vec<_> = c.bezier_segments().unwrap().into_iter().map(|s| s.curve).collect();
     /// let d = RationalBSpline::from_bezier_pieces(c.knots().clone(), &pieces).unwrap();
     /// for (x, y) in c.control_vectors().iter().zip(d.control_vectors()) {
     ///     assert!((*x - *y).length() < 1e-14);
@@ -445,16 +460,16 @@ impl<E: Element> RationalBSpline<E> {
     ///     &[DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z], &[1.0, 2.0, 1.0, 1.0]).unwrap();
     /// let pieces = c.bezier_segments().unwrap();
     /// assert_eq!(pieces.len(), 2);
-    /// let (a, b, piece) = &pieces[1];
-    /// assert_eq!((*a, *b), (0.5, 1.0));
-    /// assert!((piece.eval_homogeneous(0.5).unwrap() - c.eval_homogeneous(0.75).unwrap()).length() < 1e-15);
+    /// let piece = &pieces[1];
+    /// assert_eq!((piece.start, piece.end), (0.5, 1.0));
+    /// assert!((piece.curve.eval_homogeneous(0.5).unwrap() - c.eval_homogeneous(0.75).unwrap()).length() < 1e-15);
     /// ```
-    pub fn bezier_segments(&self) -> Result<Vec<(f64, f64, RationalBezier<E>)>, Error> {
+    pub fn bezier_segments(&self) -> Result<Vec<BezierSegment<E>>, Error> {
         let mut out = Vec::new();
         let mut error = None;
         self.visit_bezier_pieces(
-            &mut |a, b, piece| match RationalBezier::new(piece.to_vec()) {
-                Ok(c) => out.push((a, b, c)),
+            &mut |start, end, piece| match RationalBezier::new(piece.to_vec()) {
+                Ok(curve) => out.push(BezierSegment { start, end, curve }),
                 Err(e) => {
                     error.get_or_insert(e);
                 }

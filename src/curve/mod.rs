@@ -22,7 +22,7 @@ mod rational_curve;
 mod roots;
 
 pub use bezier::{BezierCurve, DualBezier, RationalBezier};
-pub use bspline::{BSplineCurve, DualBSpline, RationalBSpline};
+pub use bspline::{BSplineCurve, BezierSegment, DualBSpline, RationalBSpline};
 pub use continuity::{Continuity, geometric_continuity};
 pub use form::CurveForm;
 pub use kernel::{Level, MAX_DEGREE, bernstein};
