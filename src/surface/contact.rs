@@ -214,7 +214,7 @@ impl RationalSurface {
     /// 1e-4 … 1e-2 rad (0.005° … 0.5°).
     ///
     /// Errors: [`Error::InvalidArgument`] for a tolerance that is NaN,
-    /// negative or infinite; [`Error::SurfaceDegenerate`] when an edge
+    /// negative or infinite; [`Error::Degenerate`] when an edge
     /// passes through infinity (a sample that is not a finite point, or a
     /// weight that changes sign between two samples).
     ///

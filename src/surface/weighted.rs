@@ -28,9 +28,9 @@ impl RationalSurface {
     ///   `knots_t` and every row one point per control point of `knots_u`
     ///   (the messages of [`RationalSurface::new`]), and `weights` has
     ///   exactly the shape of `points`;
-    /// * [`Error::ControlPointNonFinite`] naming (i, j) for a NaN or
+    /// * [`Error::NonFinite`] naming (i, j) as [`Index::Net`](crate::Index::Net) for a NaN or
     ///   infinite coordinate or weight, or a product wᵢⱼ·pᵢⱼ that overflows;
-    /// * [`Error::ControlPointZero`] naming (i, j) for wᵢⱼ = 0 (its
+    /// * [`Error::ZeroVector`] naming (i, j) for wᵢⱼ = 0 (its
     ///   homogeneous vector (0·p, 0) is the zero vector).
     ///
     /// ```
