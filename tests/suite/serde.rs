@@ -1,7 +1,6 @@
 //! With the `serde` feature: the public geometric types survive a JSON
 //! round trip, and deserialization validates like the constructors do
 //! (zero vectors, bad knots, wrong counts, singular matrices are rejected).
-#![cfg(feature = "serde")]
 
 use developable::{
     DualBSpline, DualBezier, KnotVector, Line, Plane, Point, Projectivity, RationalCurve,

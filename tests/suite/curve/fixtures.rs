@@ -1,4 +1,4 @@
-//! Known values and closed forms:
+//! Known values and closed forms of curves:
 //!
 //! * The NURBS Book (Piegl & Tiller), Ex. 2.3/2.4: the quadratic basis on
 //!   U = {0,0,0,1,2,3,4,4,5,5,5}, its values (N₂,₂ = 1/8, N₃,₂ = 6/8,
@@ -11,20 +11,21 @@
 //!   closed form from the power-basis derivatives;
 //! * curvature and torsion against finite differences of the Cartesian
 //!   point, on the fixtures and on random rational curves;
-//! * developables: the osculating planes of the twisted cubic (a dual
-//!   cubic) with the cubic as line of regression and its tangents as
-//!   generators; roots of the tangent planes through a point; a cone and a
-//!   cylinder (regression point = vertex, at infinity for the cylinder).
+//! * a quarter circle and the tangent planes of a cylinder along it, built
+//!   from their frames.
+//!
+//! The dual fixtures (the osculating planes of the twisted cubic, cones and
+//! cylinders) are in `developable::fixtures`.
 
-mod common;
-
-use common::*;
 use developable::{
-    BSplineCurve, BezierCurve, DualBezier, Element, KnotVector, Plane, PlaneCurve, Point,
-    PointCurve, RationalBSpline, RationalBezier, RationalCurve,
+    BSplineCurve, BezierCurve, Element, KnotVector, Plane, PlaneCurve, Point, PointCurve,
+    RationalBSpline, RationalBezier, RationalCurve,
 };
 use glam::{DMat4, DVec3, DVec4};
 use proptest::prelude::*;
+
+use super::SkewedDerivative;
+use crate::support::*;
 
 // ---------------------------------------------------------------------------
 // The NURBS Book, Ex. 2.3 and 2.4
@@ -276,24 +277,48 @@ fn nurbs_full_circle() {
     assert!((circle.point(0.0).unwrap() - circle.point(1.0).unwrap()).length() <= 1e-15 * r);
 }
 
+/// The quarter circle built from its frame points (`MATH.md` §2): the
+/// frame of leg (P₀, P₁) with weights 1, 1/√2 is (P₀ + P₁/√2)/(1 + 1/√2).
+/// The curve from frames is the circle, and its frames are the given ones.
+#[test]
+fn quarter_circle_from_frames() {
+    let w = std::f64::consts::FRAC_1_SQRT_2;
+    let p = |x: f64, y: f64| Point::from_cartesian(DVec3::new(x, y, 0.0)).unwrap();
+    let f0 = Point::from_cartesian(DVec3::new(1.0 + w, w, 0.0) / (1.0 + w)).unwrap();
+    let f1 = Point::from_cartesian(DVec3::new(w, 1.0 + w, 0.0) / (1.0 + w)).unwrap();
+    let c =
+        RationalBezier::from_frames(&[p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)], &[f0, f1]).unwrap();
+    for step in 0..=10 {
+        let t = step as f64 / 10.0;
+        assert!((c.point(t).unwrap().length() - 1.0).abs() <= 1e-14);
+        assert!((c.curvature(t).unwrap() - 1.0).abs() <= 1e-12);
+    }
+    assert!(c.frame(0).unwrap().coincides(f0) && c.frame(1).unwrap().coincides(f1));
+    // Dually: tangent planes of the cylinder x² + y² = 1 along the arc. The
+    // dual of the control point (1, 1) is the chord x + y = 1, with the same
+    // weight 1/√2; a plane (a, b, 0, d) is tangent iff a² + b² = d².
+    let h = |x: f64, y: f64| Plane::from_equation(x, y, 0.0, -1.0).unwrap();
+    let planes = [h(1.0, 0.0), h(1.0, 1.0), h(0.0, 1.0)];
+    let v = planes.map(|p| p.homogeneous());
+    let frames =
+        [v[0] + w * v[1], w * v[1] + v[2]].map(|f| Plane::try_from_homogeneous(f).unwrap());
+    let u = RationalBezier::<Plane>::from_frames(&planes, &frames).unwrap();
+    let axis = Point::at_infinity(DVec3::Z).unwrap();
+    for step in 0..=10 {
+        let t = step as f64 / 10.0;
+        let x = u.eval_homogeneous(t).unwrap();
+        assert!(
+            (x.x * x.x + x.y * x.y - x.w * x.w).abs() <= 1e-14 * x.length_squared(),
+            "t = {t}: {x}"
+        );
+        assert!(x.z == 0.0);
+        assert!(u.regression_point(t).unwrap().coincides_within(axis, 1e-12));
+    }
+}
+
 // ---------------------------------------------------------------------------
 // The twisted cubic and a projective image of it
 // ---------------------------------------------------------------------------
-
-/// (t, t², t³) on [0, 1] as a Bézier curve: control points from the power
-/// basis, 0, (1/3, 0, 0), (2/3, 1/3, 0), (1, 1, 1), weights 1.
-fn twisted_cubic() -> BezierCurve {
-    BezierCurve::from_weighted(
-        &[
-            DVec3::ZERO,
-            DVec3::new(1.0 / 3.0, 0.0, 0.0),
-            DVec3::new(2.0 / 3.0, 1.0 / 3.0, 0.0),
-            DVec3::ONE,
-        ],
-        &[1.0; 4],
-    )
-    .unwrap()
-}
 
 /// κ(t) = 2√(9t⁴ + 9t² + 1)/(1 + 4t² + 9t⁴)^{3/2}, τ(t) = 3/(9t⁴ + 9t² + 1)
 /// for (t, t², t³): c′ × c″ = (6t², −6t, 2), c‴ = (0, 0, 6).
@@ -530,7 +555,7 @@ fn curvature_and_torsion_by_finite_differences_on_fixtures() {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(config(CASES))]
 
     /// Random rational Bézier curves of degree 3–5 with positive weights in
     /// [1/2, 2] (finite, so the Cartesian point is defined): κ and τ agree
@@ -550,191 +575,14 @@ proptest! {
     }
 }
 
-// ---------------------------------------------------------------------------
-// Developables: the dual twisted cubic, cones and cylinders
-// ---------------------------------------------------------------------------
-
-/// The osculating planes of (t, t², t³): V(t) = (3t², −3t, 1, −t³), a dual
-/// cubic with Bernstein coefficients (0,0,1,0), (0,−1,1,0), (1,−2,1,0),
-/// (3,−3,1,−1). Its line of regression is the cubic itself and its
-/// generators are the cubic's tangents.
-fn dual_twisted_cubic() -> DualBezier {
-    DualBezier::try_new(vec![
-        DVec4::new(0.0, 0.0, 1.0, 0.0),
-        DVec4::new(0.0, -1.0, 1.0, 0.0),
-        DVec4::new(1.0, -2.0, 1.0, 0.0),
-        DVec4::new(3.0, -3.0, 1.0, -1.0),
-    ])
-    .unwrap()
-}
-
-#[test]
-fn dual_twisted_cubic_regression_and_generators() {
-    let u = dual_twisted_cubic();
-    let cubic = twisted_cubic();
-    for step in 0..=20 {
-        let t = step as f64 / 20.0;
-        let v = DVec4::new(3.0 * t * t, -3.0 * t, 1.0, -t.powi(3));
-        assert!(
-            u.tangent_plane(t)
-                .unwrap()
-                .coincides_within(Plane::try_from_homogeneous(v).unwrap(), 1e-14)
-        );
-        let c = DVec3::new(t, t * t, t.powi(3));
-        let r = u.regression_point(t).unwrap();
-        let rc = r.to_cartesian().unwrap();
-        assert!(
-            (rc - c).length() <= 1e-13,
-            "t = {t}: regression point {rc} vs {c}"
-        );
-        let g = u.generator(t).unwrap();
-        let tangent = cubic.tangent_line(t).unwrap();
-        assert!(
-            g.coincides(tangent),
-            "t = {t}: generator {g:?} vs tangent {tangent:?}"
-        );
-        // And the cubic's osculating plane is the dual curve's plane.
-        assert!(
-            cubic
-                .osculating_plane(t)
-                .unwrap()
-                .coincides_within(u.eval(t).unwrap(), 1e-12)
-        );
-    }
-}
-
-/// Tangent planes through P = (1/2, 0.22, 0.08): V(t)·P = −(t − 0.2)(t − 0.5)(t − 0.8),
-/// so exactly three, at 0.2, 0.5, 0.8; the control planes give 3 sign
-/// changes (0.08, −0.14, 0.14, −0.08). Simple, well-separated roots are
-/// refined to a few ulps: 1e-14.
-#[test]
-fn dual_twisted_cubic_planes_through_a_point() {
-    let u = dual_twisted_cubic();
-    let p = Point::from_cartesian(DVec3::new(0.5, 0.22, 0.08)).unwrap();
-    assert_eq!(u.sign_changes(p), 3);
-    let roots = u.roots(p).unwrap();
-    assert_eq!(roots.len(), 3, "{roots:?}");
-    for (r, e) in roots.iter().zip([0.2, 0.5, 0.8]) {
-        assert!((r - e).abs() <= 1e-14, "{r} vs {e}");
-    }
-}
-
-/// A cubic developable cone with vertex V = (1, −2, 3): its control planes
-/// all pass through V, so the point of regression is V at every t and every
-/// generator passes through V. The dual: a cylinder with direction d (all
-/// planes contain the point at infinity (d, 0)) has its point of
-/// regression at infinity in direction d.
-#[test]
-fn cone_and_cylinder() {
-    let vertex = DVec3::new(1.0, -2.0, 3.0);
-    let normals = [
-        DVec3::new(1.0, 0.2, -0.5),
-        DVec3::new(0.1, 1.0, 0.4),
-        DVec3::new(-0.8, 0.3, 1.0),
-        DVec3::new(0.5, -1.0, 0.2),
-    ];
-    let cone: Vec<DVec4> = normals
-        .iter()
-        .map(|&n| Plane::from_point_normal(vertex, n).unwrap().homogeneous())
-        .collect();
-    let cone = DualBezier::try_new(cone).unwrap();
-    let v = Point::from_cartesian(vertex).unwrap();
-    let d = DVec3::new(0.3, -0.4, 1.0);
-    // Normals orthogonal to d: the planes contain the direction d.
-    let cylinder: Vec<DVec4> = normals
-        .iter()
-        .enumerate()
-        .map(|(i, &n)| (n - n.dot(d) / d.length_squared() * d).extend(i as f64 - 1.5))
-        .collect();
-    let cylinder = DualBezier::try_new(cylinder).unwrap();
-    let direction = Point::at_infinity(d).unwrap();
-    for step in 0..=10 {
-        let t = step as f64 / 10.0;
-        let r = cone.regression_point(t).unwrap();
-        assert!(r.coincides_within(v, 1e-12), "t = {t}: {r:?}");
-        assert!(cone.generator(t).unwrap().contains(v));
-        let r = cylinder.regression_point(t).unwrap();
-        assert!(r.coincides_within(direction, 1e-12), "t = {t}: {r:?}");
-        assert!(r.is_at_infinity());
-        assert!(cylinder.generator(t).unwrap().contains(direction));
-    }
-}
-
-/// The quarter circle built from its frame points (`MATH.md` §2): the
-/// frame of leg (P₀, P₁) with weights 1, 1/√2 is (P₀ + P₁/√2)/(1 + 1/√2).
-/// The curve from frames is the circle, and its frames are the given ones.
-#[test]
-fn quarter_circle_from_frames() {
-    let w = std::f64::consts::FRAC_1_SQRT_2;
-    let p = |x: f64, y: f64| Point::from_cartesian(DVec3::new(x, y, 0.0)).unwrap();
-    let f0 = Point::from_cartesian(DVec3::new(1.0 + w, w, 0.0) / (1.0 + w)).unwrap();
-    let f1 = Point::from_cartesian(DVec3::new(w, 1.0 + w, 0.0) / (1.0 + w)).unwrap();
-    let c =
-        RationalBezier::from_frames(&[p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)], &[f0, f1]).unwrap();
-    for step in 0..=10 {
-        let t = step as f64 / 10.0;
-        assert!((c.point(t).unwrap().length() - 1.0).abs() <= 1e-14);
-        assert!((c.curvature(t).unwrap() - 1.0).abs() <= 1e-12);
-    }
-    assert!(c.frame(0).unwrap().coincides(f0) && c.frame(1).unwrap().coincides(f1));
-    // Dually: tangent planes of the cylinder x² + y² = 1 along the arc. The
-    // dual of the control point (1, 1) is the chord x + y = 1, with the same
-    // weight 1/√2; a plane (a, b, 0, d) is tangent iff a² + b² = d².
-    let h = |x: f64, y: f64| Plane::from_equation(x, y, 0.0, -1.0).unwrap();
-    let planes = [h(1.0, 0.0), h(1.0, 1.0), h(0.0, 1.0)];
-    let v = planes.map(|p| p.homogeneous());
-    let frames =
-        [v[0] + w * v[1], w * v[1] + v[2]].map(|f| Plane::try_from_homogeneous(f).unwrap());
-    let u = RationalBezier::<Plane>::from_frames(&planes, &frames).unwrap();
-    let axis = Point::at_infinity(DVec3::Z).unwrap();
-    for step in 0..=10 {
-        let t = step as f64 / 10.0;
-        let x = u.eval_homogeneous(t).unwrap();
-        assert!(
-            (x.x * x.x + x.y * x.y - x.w * x.w).abs() <= 1e-14 * x.length_squared(),
-            "t = {t}: {x}"
-        );
-        assert!(x.z == 0.0);
-        assert!(u.regression_point(t).unwrap().coincides_within(axis, 1e-12));
-    }
-}
-
 /// Negative control for the finite-difference check: a curve whose third
 /// derivative is off by a relative 1e-6 (so only its torsion is wrong;
 /// positions and the differences are unchanged) must be caught.
-struct SkewedThirdDerivative(BezierCurve);
-
-impl RationalCurve for SkewedThirdDerivative {
-    type Element = Point;
-    fn degree(&self) -> usize {
-        self.0.degree()
-    }
-    fn domain(&self) -> (f64, f64) {
-        self.0.domain()
-    }
-    fn control_vectors(&self) -> &[DVec4] {
-        self.0.control_vectors()
-    }
-    fn derivatives_into(&self, t: f64, out: &mut [DVec4]) -> Result<(), developable::Error> {
-        self.0.derivatives_into(t, out)?;
-        if let Some(d3) = out.get_mut(3) {
-            *d3 *= 1.0 + 1e-6;
-        }
-        Ok(())
-    }
-    fn level_into(&self, t: f64, r: usize, out: &mut [DVec4]) -> Result<usize, developable::Error> {
-        self.0.level_into(t, r, out)
-    }
-    fn visit_bezier_pieces(&self, visit: &mut dyn FnMut(f64, f64, &[DVec4])) {
-        self.0.visit_bezier_pieces(visit)
-    }
-}
-
 #[test]
 fn finite_difference_check_detects_a_wrong_torsion() {
     let good = twisted_cubic();
     assert!(compare_with_fd(&good, 0.5, 1e-2).unwrap());
-    let bad = SkewedThirdDerivative(twisted_cubic());
+    let bad = SkewedDerivative(twisted_cubic(), 3);
     assert!((bad.torsion(0.5).unwrap() / good.torsion(0.5).unwrap() - 1.0).abs() > 5e-7);
     assert!(compare_with_fd(&bad, 0.5, 1e-2).is_err());
 }

@@ -1,54 +1,43 @@
-//! Shared proptest strategies and comparison helpers for the integration
-//! tests: random homogeneous vectors, points, planes, projectivities, knot
+//! Random homogeneous vectors, points, planes, projectivities, knot
 //! vectors (clamped and unclamped, with random multiplicities) and rational
 //! Bézier / B-spline curves of points and of planes of degrees 1–5.
 
-// Every test crate uses a different subset of these helpers.
-#![allow(dead_code)]
-
-use std::ops::RangeInclusive;
+use std::ops::{Range, RangeInclusive};
 
 use developable::{
     Element, KnotVector, Plane, Point, Projectivity, RationalBSpline, RationalBezier,
-    RationalCurve, projective_distance,
 };
 use glam::{DMat4, DVec3, DVec4};
 use proptest::collection::vec;
 use proptest::prelude::*;
-use proptest::test_runner::TestCaseError;
 
 /// Highest degree of the random curves.
 pub const MAX_TEST_DEGREE: usize = 5;
-
-/// Cases per property: modest, so that the whole suite stays fast on two cores.
-pub const CASES: u32 = 256;
-
-/// The proptest configuration of every property in the suite.
-/// Failures are not persisted to regression files: the suite runs from
-/// several checkouts, and a failing case is printed in full anyway.
-/// `DEV_CASES=n` in the environment overrides the count (for a long run).
-pub fn config() -> ProptestConfig {
-    let cases = std::env::var("DEV_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(CASES);
-    ProptestConfig {
-        failure_persistence: None,
-        ..ProptestConfig::with_cases(cases)
-    }
-}
 
 // ---------------------------------------------------------------------------
 // Vectors and elements
 // ---------------------------------------------------------------------------
 
+/// A 4-vector with coordinates in [−1, 1].
+fn cube_vector() -> impl Strategy<Value = DVec4> {
+    prop::array::uniform4(-1.0f64..1.0).prop_map(DVec4::from_array)
+}
+
 /// A homogeneous 4-vector with coordinates in [−1, 1] and norm ≥ 1/4 (so it
 /// is a valid point or plane, not close to the zero vector). Weights of
-/// either sign occur: the algorithms are projective and must not care.
+/// either sign occur, points and planes at infinity included: the
+/// algorithms are projective and must not care.
 pub fn homogeneous() -> impl Strategy<Value = DVec4> {
-    prop::array::uniform4(-1.0f64..1.0)
-        .prop_map(DVec4::from_array)
-        .prop_filter("too close to the zero vector", |v| v.length() >= 0.25)
+    cube_vector().prop_filter("too close to the zero vector", |v| v.length() >= 0.25)
+}
+
+/// A finite plane vector (n, d): coordinates in [−1, 1] with ‖n‖ ≥ 0.3, so
+/// the plane is at distance ≤ |d|/‖n‖ ≤ 3.4 from the origin — a model of
+/// size about one, far from the plane at infinity.
+pub fn plane_vector() -> impl Strategy<Value = DVec4> {
+    cube_vector().prop_filter("normal too short (plane near infinity)", |v| {
+        v.truncate().length() >= 0.3
+    })
 }
 
 /// The homogeneous vector (ω·p, ω) of a Cartesian point p ∈ [−1, 1]³ with a
@@ -65,18 +54,18 @@ pub fn element<E: Element>() -> impl Strategy<Value = E> {
 }
 
 /// A random point (any weight, possibly at infinity).
-pub fn point() -> impl Strategy<Value = Point> {
+pub fn arb_point() -> impl Strategy<Value = Point> {
     element::<Point>()
 }
 
 /// A random plane (possibly the plane at infinity).
-pub fn plane() -> impl Strategy<Value = Plane> {
+pub fn arb_plane() -> impl Strategy<Value = Plane> {
     element::<Plane>()
 }
 
-/// A non-zero factor of either sign with magnitude in [1/10, 10].
-pub fn factor() -> impl Strategy<Value = f64> {
-    (0.1f64..10.0, any::<bool>()).prop_map(|(x, neg)| if neg { -x } else { x })
+/// A non-zero factor of either sign with magnitude in `magnitude`.
+pub fn factor(magnitude: Range<f64>) -> impl Strategy<Value = f64> + Clone {
+    (magnitude, any::<bool>()).prop_map(|(x, neg)| if neg { -x } else { x })
 }
 
 // ---------------------------------------------------------------------------
@@ -99,6 +88,33 @@ pub fn projectivity() -> impl Strategy<Value = Projectivity> {
     prop::array::uniform16(-1.0f64..1.0)
         .prop_map(|a| DMat4::from_cols_array(&a))
         .prop_filter("ill-conditioned matrix", |m| hadamard_ratio(m) >= 0.1)
+        .prop_map(|m| Projectivity::try_new(m).expect("well-conditioned matrix"))
+}
+
+/// A random affine map x ↦ A·x + b (last row (0, 0, 0, 1)), A with entries
+/// in [−1, 1] and Hadamard ratio ≥ 0.2, b ∈ [−2, 2]³.
+pub fn affinity() -> impl Strategy<Value = Projectivity> {
+    (
+        prop::array::uniform9(-1.0f64..1.0),
+        prop::array::uniform3(-2.0f64..2.0),
+    )
+        .prop_map(|(a, b)| {
+            DMat4::from_cols(
+                DVec4::new(a[0], a[1], a[2], 0.0),
+                DVec4::new(a[3], a[4], a[5], 0.0),
+                DVec4::new(a[6], a[7], a[8], 0.0),
+                DVec3::from_array(b).extend(1.0),
+            )
+        })
+        .prop_filter("ill-conditioned linear part", |m| {
+            let cols = [
+                m.x_axis.truncate(),
+                m.y_axis.truncate(),
+                m.z_axis.truncate(),
+            ];
+            let scale: f64 = cols.iter().map(|c| c.length()).product();
+            m.determinant().abs() >= 0.2 * scale
+        })
         .prop_map(|m| Projectivity::try_new(m).expect("well-conditioned matrix"))
 }
 
@@ -127,8 +143,14 @@ pub enum End {
     Random,
 }
 
-fn end() -> impl Strategy<Value = End> {
+/// Any of the three kinds of ends.
+fn any_end() -> impl Strategy<Value = End> {
     prop_oneof![Just(End::Clamped), Just(End::Distinct), Just(End::Random)]
+}
+
+/// A clamped or a distinct end, with equal probability.
+fn clamped_or_distinct() -> impl Strategy<Value = End> {
+    prop_oneof![Just(End::Clamped), Just(End::Distinct)]
 }
 
 /// Multiplicities of the m + 1 end knots (`u_0 … u_m` or `u_{n+1} … u_{n+m+1}`).
@@ -153,38 +175,27 @@ fn end_groups(m: usize, end: End, breaks: &[bool]) -> Vec<usize> {
 /// A random valid knot vector of degree m, built so that it satisfies the
 /// invariants of [`KnotVector::try_new`] by construction (the unwrap is a
 /// test of the validator): the m + 1 knots up to `u_m` and the m + 1 knots
-/// from `u_{n+1}` on form the two ends (clamped, distinct or randomly
-/// grouped), so the end spans `[u_m, u_{m+1}]` and `[u_n, u_{n+1}]` are never
-/// empty; 0–4 interior knot values of random multiplicity 1…m lie in
-/// between. Gaps between distinct values lie in [1/4, 1] (span ratios ≤ 4,
-/// which keeps blossoming well conditioned); the first knot lies in [−3, 3].
-pub fn knot_vector(m: usize) -> impl Strategy<Value = KnotVector> {
-    knot_vector_with(m, end(), end())
-}
-
-/// [`knot_vector`] with both ends clamped.
-pub fn clamped_knot_vector(m: usize) -> impl Strategy<Value = KnotVector> {
-    knot_vector_with(m, Just(End::Clamped), Just(End::Clamped))
-}
-
-/// [`knot_vector`] with both ends unclamped (distinct end knots).
-pub fn unclamped_knot_vector(m: usize) -> impl Strategy<Value = KnotVector> {
-    knot_vector_with(m, Just(End::Distinct), Just(End::Distinct))
-}
-
+/// from `u_{n+1}` on form the two ends (`left`, `right`), so the end spans
+/// `[u_m, u_{m+1}]` and `[u_n, u_{n+1}]` are never empty; `interior` knot
+/// values of random multiplicity 1 … `max_mult` lie in between. Gaps
+/// between distinct values lie in [1/4, 1] (span ratios ≤ 4, which keeps
+/// blossoming well conditioned); the first knot lies in `start`.
 fn knot_vector_with(
     m: usize,
     left: impl Strategy<Value = End>,
     right: impl Strategy<Value = End>,
+    interior: RangeInclusive<usize>,
+    max_mult: usize,
+    start: Range<f64>,
 ) -> impl Strategy<Value = KnotVector> {
     (
         left,
         right,
         vec(any::<bool>(), m),
         vec(any::<bool>(), m),
-        vec(1..=m, 0..=4),
+        vec(1..=max_mult, interior),
         vec(0.25f64..1.0, 2 * m + 8),
-        -3.0f64..3.0,
+        start,
     )
         .prop_map(move |(l, r, lb, rb, interior, gaps, start)| {
             let mut mults = end_groups(m, l, &lb);
@@ -201,8 +212,67 @@ fn knot_vector_with(
         })
 }
 
+/// A random valid knot vector of degree m ([`knot_vector_with`]): ends
+/// clamped, distinct or randomly grouped, 0–4 interior knot values of
+/// multiplicity 1 … m, first knot in [−3, 3].
+pub fn knot_vector(m: usize) -> impl Strategy<Value = KnotVector> {
+    knot_vector_with(m, any_end(), any_end(), 0..=4, m, -3.0..3.0)
+}
+
+/// [`knot_vector`] with both ends clamped.
+pub fn clamped_knot_vector(m: usize) -> impl Strategy<Value = KnotVector> {
+    knot_vector_with(
+        m,
+        Just(End::Clamped),
+        Just(End::Clamped),
+        0..=4,
+        m,
+        -3.0..3.0,
+    )
+}
+
+/// [`knot_vector`] with both ends unclamped (distinct end knots).
+pub fn unclamped_knot_vector(m: usize) -> impl Strategy<Value = KnotVector> {
+    knot_vector_with(
+        m,
+        Just(End::Distinct),
+        Just(End::Distinct),
+        0..=4,
+        m,
+        -3.0..3.0,
+    )
+}
+
+/// A random valid knot vector of degree m for a developable: each end
+/// clamped or unclamped (distinct knots), 0–3 interior knot values of
+/// multiplicity 1 … `max_mult(m)` (at most m − 1: no generator jumps),
+/// first knot in [−2, 2].
+pub fn dual_knot_vector(
+    m: usize,
+    max_mult: fn(usize) -> usize,
+) -> impl Strategy<Value = KnotVector> {
+    knot_vector_with(
+        m,
+        clamped_or_distinct(),
+        clamped_or_distinct(),
+        0..=3,
+        max_mult(m).max(1),
+        -2.0..2.0,
+    )
+}
+
+/// Interior multiplicities up to m − 1 (the conversion's limit).
+pub fn below_degree(m: usize) -> usize {
+    m - 1
+}
+
+/// Interior multiplicities up to m − 2 (the line of regression's limit).
+pub fn below_degree_minus_one(m: usize) -> usize {
+    m.saturating_sub(2)
+}
+
 // ---------------------------------------------------------------------------
-// Curves
+// Curves of points and of planes
 // ---------------------------------------------------------------------------
 
 /// A rational Bézier curve of kind E, degree in `degrees`, control vectors
@@ -255,123 +325,4 @@ pub fn bspline_over<E: Element, K: Strategy<Value = KnotVector> + 'static>(
 /// unclamped knots with random multiplicities, arbitrary control vectors.
 pub fn bspline<E: Element>() -> impl Strategy<Value = RationalBSpline<E>> {
     bspline_with::<E, _>(1..=MAX_TEST_DEGREE, homogeneous)
-}
-
-/// The spans [a, b] of a curve's domain (one for a Bézier curve).
-pub fn spans<C: RationalCurve>(c: &C) -> Vec<(f64, f64)> {
-    let mut out = Vec::new();
-    c.visit_bezier_pieces(&mut |a, b, _| out.push((a, b)));
-    out
-}
-
-/// Sample parameters: every span's ends and five interior points of every
-/// span, sorted (so knots, where errors like to hide, are always included).
-pub fn params<C: RationalCurve>(c: &C) -> Vec<f64> {
-    let mut out = Vec::new();
-    for (a, b) in spans(c) {
-        out.push(a);
-        for s in [0.1, 0.3, 0.5, 0.7, 0.9] {
-            out.push(a + s * (b - a));
-        }
-        out.push(b);
-    }
-    out.sort_by(f64::total_cmp);
-    out.dedup();
-    out
-}
-
-/// The same as [`params`] but strictly inside the spans, where a curve is
-/// a polynomial in a neighbourhood of the parameter.
-pub fn interior_params<C: RationalCurve>(c: &C) -> Vec<f64> {
-    let mut out = Vec::new();
-    for (a, b) in spans(c) {
-        for s in [0.013, 0.3, 0.5, 0.77, 0.987] {
-            out.push(a + s * (b - a));
-        }
-    }
-    out
-}
-
-// ---------------------------------------------------------------------------
-// Projective comparisons
-// ---------------------------------------------------------------------------
-
-/// How far two homogeneous vectors are from representing the same element:
-/// the distance of the longer one from the line ℝ·(other),
-/// `projective_distance(a, b) · max(‖a‖, ‖b‖)`. It is small compared with a
-/// scale exactly when a ≈ λ·b for some λ; unlike the bare projective
-/// distance it stays meaningful near a base point, where both are tiny.
-pub fn projective_gap(a: DVec4, b: DVec4) -> f64 {
-    let len = a.length().max(b.length());
-    if a == DVec4::ZERO || b == DVec4::ZERO {
-        return len;
-    }
-    projective_distance(a, b) * len
-}
-
-/// Asserts that the sampled values `g[i]` equal `λ·f[i]` for **one** common
-/// factor λ (least squares), within `tol · max(|λ|·scale_f, scale_g)`. This
-/// is stronger than comparing sample by sample up to a factor each: it
-/// also catches pieces of a curve rescaled by different factors.
-pub fn assert_common_factor(
-    f: &[DVec4],
-    g: &[DVec4],
-    scale_f: f64,
-    scale_g: f64,
-    tol: f64,
-    what: &str,
-) -> Result<f64, TestCaseError> {
-    prop_assert_eq!(f.len(), g.len());
-    let ff: f64 = f.iter().map(|v| v.length_squared()).sum();
-    let fg: f64 = f.iter().zip(g).map(|(a, b)| a.dot(*b)).sum();
-    prop_assert!(ff > 0.0, "{what}: all reference samples vanish");
-    let lambda = fg / ff;
-    let bound = tol * (lambda.abs() * scale_f).max(scale_g);
-    for (i, (a, b)) in f.iter().zip(g).enumerate() {
-        let err = (*b - lambda * *a).length();
-        prop_assert!(
-            err <= bound,
-            "{what}: sample {i}: {b} ≠ {lambda}·{a} (error {err:e}, bound {bound:e})"
-        );
-    }
-    Ok(lambda)
-}
-
-/// Asserts that two curves are the same up to one common factor,
-/// comparing `d(map(t))` with `c(t)` at the parameters `ts`.
-pub fn assert_same_curve<C: RationalCurve, D: RationalCurve>(
-    c: &C,
-    d: &D,
-    ts: &[f64],
-    map: impl Fn(f64) -> f64,
-    tol: f64,
-    what: &str,
-) -> Result<(), TestCaseError> {
-    let mut f = Vec::with_capacity(ts.len());
-    let mut g = Vec::with_capacity(ts.len());
-    for &t in ts {
-        f.push(
-            c.eval_homogeneous(t)
-                .map_err(|e| TestCaseError::fail(format!("{what}: original at {t}: {e}")))?,
-        );
-        let s = map(t);
-        g.push(
-            d.eval_homogeneous(s)
-                .map_err(|e| TestCaseError::fail(format!("{what}: result at {s}: {e}")))?,
-        );
-    }
-    assert_common_factor(&f, &g, c.scale(), d.scale(), tol, what).map(|_| ())
-}
-
-/// The triple wedge A∧B∧C computed independently of the library from its
-/// definition K·X = det[A, B, C, X]: Kᵢ = det[A, B, C, eᵢ].
-pub fn wedge4(a: DVec4, b: DVec4, c: DVec4) -> DVec4 {
-    let e = [DVec4::X, DVec4::Y, DVec4::Z, DVec4::W];
-    DVec4::from_array(e.map(|x| DMat4::from_cols(a, b, c, x).determinant()))
-}
-
-/// `v / ‖v‖` (or zero).
-pub fn unit(v: DVec4) -> DVec4 {
-    let l = v.length();
-    if l > 0.0 { v / l } else { DVec4::ZERO }
 }
