@@ -6,7 +6,7 @@
 
 use glam::DVec4;
 
-use super::products::{Piece, regression_vectors, tangent_wedge_raw};
+use super::products::{JoinedSpans, Piece, regression_vectors, tangent_wedge_raw};
 use crate::curve::{bernstein_roots, bezier_value};
 use crate::error::ReferencePlane;
 use crate::projective::wedge_vectors;
@@ -44,14 +44,6 @@ impl Default for Conversion {
             allow_cuspidal_edge: false,
         }
     }
-}
-
-/// Two raw rows over their knot vector, with the per-span Bézier vectors
-/// of each row for the root search.
-struct Rows {
-    knots: KnotVector,
-    rows: [Vec<DVec4>; 2],
-    pieces: [Vec<Piece>; 2],
 }
 
 fn check_inputs(m: usize, alpha: Plane, beta: Plane, ratio: f64) -> Result<(), Error> {
@@ -95,20 +87,29 @@ fn first_weight_root(pieces: &[Piece]) -> Option<(f64, bool)> {
     best
 }
 
-/// Checks base points and infinity, orients the rows so that u ∈ [0, 1]
-/// runs through the finite segment between α and β, applies the ratio
-/// and builds the surface.
-fn finish<C: CurveForm<Element = Plane>>(
+/// The two rows of eq. 12 (the sections with α and β) after checking the
+/// inputs, base points and infinity: errors for α = β, a bad ratio, a
+/// generator jump, a reference plane containing a generator (or both, or an
+/// undefined generator) and a section through infinity, each with the first
+/// such parameter.
+fn finite_rows<C: CurveForm<Element = Plane>>(
     curve: &C,
-    mut rows: Rows,
+    alpha: Plane,
+    beta: Plane,
     ratio: f64,
-) -> Result<RationalSurface, Error> {
-    let roots = [
-        first_weight_root(&rows.pieces[0]),
-        first_weight_root(&rows.pieces[1]),
+) -> Result<[JoinedSpans; 2], Error> {
+    check_inputs(curve.degree(), alpha, beta, ratio)?;
+    let rows = [
+        tangent_wedge_raw(curve, alpha.homogeneous())?,
+        tangent_wedge_raw(curve, beta.homogeneous())?,
     ];
+    let roots = [
+        first_weight_root(&rows[0].pieces),
+        first_weight_root(&rows[1].pieces),
+    ];
+    let (start, end) = curve.domain();
     if let (Some((ta, true)), Some((tb, true))) = (roots[0], roots[1])
-        && (ta - tb).abs() <= 1e-9 * (rows.knots.domain().1 - rows.knots.domain().0)
+        && (ta - tb).abs() <= 1e-9 * (end - start)
     {
         // Both rows vanish: either the generator itself is undefined there
         // (two coincident planes of the penultimate step, e.g. equal
@@ -126,25 +127,30 @@ fn finish<C: CurveForm<Element = Plane>>(
             None => {}
         }
     }
+    Ok(rows)
+}
+
+/// Orients the rows so that u ∈ [0, 1] runs through the finite segment
+/// between α and β, applies the ratio and builds the surface.
+fn finish(rows: [JoinedSpans; 2], ratio: f64) -> Result<RationalSurface, Error> {
+    let [a, b] = rows;
     // No root: each weight has one sign over the domain. Equal signs make
     // (1 − u)·w_α + u·w_β ≠ 0 for u ∈ [0, 1].
     // The weight at the start of the domain is the first Bézier weight.
     let (wa, wb) = (
-        rows.pieces[0][0].vectors[0].w.signum(),
-        rows.pieces[1][0].vectors[0].w.signum(),
+        a.pieces[0].vectors[0].w.signum(),
+        b.pieces[0].vectors[0].w.signum(),
     );
     // Same sign for both rows, and positive weights (what NURBS consumers expect).
     let (fa, fb) = (wa, if wa == wb { ratio * wa } else { -ratio * wa });
-    for v in rows.rows[0].iter_mut() {
-        *v *= fa;
-    }
-    for v in rows.rows[1].iter_mut() {
-        *v *= fb;
-    }
-    let [a, b] = rows.rows;
-    let net: Vec<Vec<DVec4>> = a.into_iter().zip(b).map(|(x, y)| vec![x, y]).collect();
+    let net: Vec<Vec<DVec4>> = a
+        .control
+        .into_iter()
+        .zip(b.control)
+        .map(|(x, y)| vec![x * fa, y * fb])
+        .collect();
     let knots_u = KnotVector::bezier(1)?;
-    RationalSurface::new(rows.knots, knots_u, net)
+    RationalSurface::new(a.knots, knots_u, net)
 }
 
 /// The developable between α and β as one rational surface of degree
@@ -156,25 +162,14 @@ pub(crate) fn convert<C: CurveForm<Element = Plane>>(
     beta: Plane,
     options: &Conversion,
 ) -> Result<RationalSurface, Error> {
-    check_inputs(curve.degree(), alpha, beta, options.ratio)?;
-    let (a, b) = (
-        tangent_wedge_raw(curve, alpha.homogeneous())?,
-        tangent_wedge_raw(curve, beta.homogeneous())?,
-    );
+    let rows = finite_rows(curve, alpha, beta, options.ratio)?;
     if !options.allow_cuspidal_edge
-        && let Some(&(start, end)) = cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces).first()
+        && let Some(&(start, end)) =
+            cuspidal_in(curve, alpha, beta, &rows[0].pieces, &rows[1].pieces).first()
     {
         return Err(Error::CuspidalEdge { start, end });
     }
-    finish(
-        curve,
-        Rows {
-            knots: a.knots,
-            rows: [a.control, b.control],
-            pieces: [a.pieces, b.pieces],
-        },
-        options.ratio,
-    )
+    finish(rows, options.ratio)
 }
 
 /// The parameter intervals where the line of regression lies inside the
@@ -285,11 +280,7 @@ pub(crate) fn cuspidal_intervals<C: CurveForm<Element = Plane>>(
     alpha: Plane,
     beta: Plane,
 ) -> Result<Vec<(f64, f64)>, Error> {
-    check_inputs(curve.degree(), alpha, beta, 1.0)?;
-    let (a, b) = (
-        tangent_wedge_raw(curve, alpha.homogeneous())?,
-        tangent_wedge_raw(curve, beta.homogeneous())?,
-    );
+    let [a, b] = finite_rows(curve, alpha, beta, 1.0)?;
     Ok(cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces))
 }
 

@@ -11,7 +11,9 @@
 //! every constructor and evaluator of the primitives are in
 //! `curve::arbitrary_input`.
 
-use developable::{Element, Error, Line, Plane, Point, Projectivity, projective_distance, wedge};
+use developable::{
+    Element, Error, Index, Line, Plane, Point, Projectivity, projective_distance, wedge,
+};
 use glam::{DMat4, DVec3, DVec4};
 
 use crate::support::{INF, NAN, SCALES, bad_vectors, pt};
@@ -23,16 +25,18 @@ use crate::support::{INF, NAN, SCALES, bad_vectors, pt};
 #[test]
 fn point_and_plane_constructors_reject_bad_vectors() {
     for v in bad_vectors() {
-        assert!(Point::try_from_homogeneous(v).is_err(), "{v}");
-        assert!(Plane::try_from_homogeneous(v).is_err(), "{v}");
+        assert!(Point::from_homogeneous(v).is_err(), "{v}");
+        assert!(Plane::from_homogeneous(v).is_err(), "{v}");
         assert!(Plane::from_equation(v.x, v.y, v.z, v.w).is_err(), "{v}");
     }
     assert_eq!(
-        Point::try_from_homogeneous(DVec4::ZERO),
-        Err(Error::ZeroVector { index: 0 })
+        Point::from_homogeneous(DVec4::ZERO),
+        Err(Error::ZeroVector {
+            at: Index::Element(0)
+        })
     );
     assert!(matches!(
-        Point::try_from_homogeneous(DVec4::new(NAN, 0.0, 0.0, 1.0)),
+        Point::from_homogeneous(DVec4::new(NAN, 0.0, 0.0, 1.0)),
         Err(Error::NonFinite { .. })
     ));
     for p in [
@@ -78,11 +82,7 @@ fn degenerate_geometry_gives_none() {
     );
     assert!(Line::from_planes(u, u).is_none());
     assert!(
-        Line::from_planes(
-            u,
-            Plane::try_from_homogeneous(-3.0 * u.homogeneous()).unwrap()
-        )
-        .is_none()
+        Line::from_planes(u, Plane::from_homogeneous(-3.0 * u.homogeneous()).unwrap()).is_none()
     );
     for (d, m) in [
         (DVec3::ZERO, DVec3::ZERO),
@@ -98,7 +98,7 @@ fn degenerate_geometry_gives_none() {
     let h = Plane::through(a, b, pt(0.0, 1.0, 0.0)).unwrap();
     assert!(l.meet(h).is_none()); // the line lies in h
     assert!(l.meet_two(h, Plane::XY).is_none());
-    assert!(Plane::AT_INFINITY.unit().is_none());
+    assert!(Plane::AT_INFINITY.hesse_form().is_none());
     assert!(Plane::AT_INFINITY.signed_distance(a).is_none());
     let far = Point::at_infinity(DVec3::X).unwrap();
     assert!(Plane::XY.signed_distance(far).is_none());
@@ -132,10 +132,10 @@ fn projectivity_constructors_reject_bad_matrices() {
         nearly,
         DMat4::from_diagonal(DVec4::new(1.0, 1.0, 0.0, 1.0)),
     ] {
-        assert!(Projectivity::try_new(m).is_err(), "{m}");
+        assert!(Projectivity::new(m).is_err(), "{m}");
     }
     assert!(matches!(
-        Projectivity::try_new(singular),
+        Projectivity::new(singular),
         Err(Error::SingularMatrix { .. })
     ));
     for t in [DVec3::new(NAN, 0.0, 0.0), DVec3::splat(INF)] {
@@ -159,10 +159,10 @@ fn projectivity_constructors_reject_bad_matrices() {
 /// finite element with the right Cartesian point and distance.
 #[test]
 fn elements_of_extreme_size() {
-    let p = Point::try_from_homogeneous(DVec4::new(1.0, 2.0, 3.0, 1.0) * 1e300).unwrap();
+    let p = Point::from_homogeneous(DVec4::new(1.0, 2.0, 3.0, 1.0) * 1e300).unwrap();
     assert!(!p.is_at_infinity());
     assert!((p.to_cartesian().unwrap() - DVec3::new(1.0, 2.0, 3.0)).length() < 1e-14);
-    let h = Plane::try_from_homogeneous(DVec4::new(1.0, 0.0, 0.0, -1.0) * 1e300).unwrap();
+    let h = Plane::from_homogeneous(DVec4::new(1.0, 0.0, 0.0, -1.0) * 1e300).unwrap();
     assert!(!h.is_at_infinity());
     assert!(h.signed_distance(Point::ORIGIN).unwrap() + 1.0 < 1e-15);
 }
@@ -181,8 +181,8 @@ fn coincides_is_scale_free() {
     let x = DVec4::new(1.0, 2.0, 3.0, 4.0);
     for s in SCALES {
         let (p, q) = (
-            Point::try_from_homogeneous(x).unwrap(),
-            Point::try_from_homogeneous(s * x).unwrap(),
+            Point::from_homogeneous(x).unwrap(),
+            Point::from_homogeneous(s * x).unwrap(),
         );
         assert!(
             p.coincides(q) && q.coincides(p) && q.coincides(q),
@@ -210,7 +210,7 @@ fn wedge_is_scale_free() {
     );
     let expected = Plane::from_equation(1.0, 1.0, 1.0, -1.0).unwrap();
     for s in SCALES {
-        let p = |v: DVec4| Point::try_from_homogeneous(s * v).unwrap();
+        let p = |v: DVec4| Point::from_homogeneous(s * v).unwrap();
         let h = wedge(p(a), p(b), p(c)).unwrap_or_else(|| panic!("λ = {s}: None"));
         assert!(
             projective_distance(
@@ -221,16 +221,16 @@ fn wedge_is_scale_free() {
     }
 }
 
-/// `Projectivity::try_new` is documented with the scale-free test
+/// `Projectivity::new` is documented with the scale-free test
 /// |det M| ≤ τ·Π‖columnᵢ‖; λ·I is the identity map for every λ ≠ 0.
-/// Regression: `Projectivity::try_new(DMat4::from_diagonal(DVec4::splat(1e-100)))`
+/// Regression: `Projectivity::new(DMat4::from_diagonal(DVec4::splat(1e-100)))`
 /// returned `Err(SingularMatrix { scaled_det: 0.0 })` (det and Π‖colᵢ‖
 /// underflow; likewise for 1e±80).
 #[test]
 fn projectivity_is_scale_free() {
     for s in [1e-100, 1e-80, 1e80, 1e100] {
         let m = DMat4::from_diagonal(DVec4::splat(s));
-        let map = Projectivity::try_new(m).unwrap_or_else(|e| panic!("λ = {s}: {e}"));
+        let map = Projectivity::new(m).unwrap_or_else(|e| panic!("λ = {s}: {e}"));
         let p = pt(1.0, 2.0, 3.0);
         assert!(map.apply_point(p).coincides_within(p, 1e-15));
     }

@@ -3,7 +3,8 @@
 //! (zero vectors, bad knots, wrong counts, singular matrices are rejected).
 
 use developable::{
-    DualBSpline, DualBezier, KnotVector, Line, Plane, Point, Projectivity, RationalCurve,
+    DualBSpline, DualBezier, KnotVector, Line, Plane, PlaneCurve, Point, Projectivity,
+    RationalCurve,
 };
 use glam::{DVec3, DVec4};
 
@@ -30,11 +31,11 @@ fn primitives_round_trip() {
 
 #[test]
 fn curves_round_trip() {
-    let u = DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
+    let u = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(0.0, 0.0, 1.0, -1.0)]).unwrap();
     assert_eq!(round_trip(&u), u);
     let knots = KnotVector::clamped_uniform(2, 4).unwrap();
     assert_eq!(round_trip(&knots), knots);
-    let s = DualBSpline::try_new(knots, vec![DVec4::X, DVec4::Y, DVec4::Z, DVec4::W]).unwrap();
+    let s = DualBSpline::new(knots, vec![DVec4::X, DVec4::Y, DVec4::Z, DVec4::W]).unwrap();
     let back = round_trip(&s);
     assert_eq!(
         back.eval_homogeneous(0.3).unwrap(),
@@ -67,7 +68,7 @@ fn deserialization_validates() {
 #[test]
 fn surfaces_round_trip() {
     use developable::RationalSurface;
-    let u = DualBezier::try_new(vec![
+    let u = DualBezier::new(vec![
         DVec4::new(1.0, 0.0, 0.2, -1.0),
         DVec4::new(0.3, 1.0, 0.0, -1.0),
         DVec4::new(-1.0, 0.1, 0.4, -1.0),

@@ -7,7 +7,7 @@
 //! `developable::fixtures` (cones, cylinders, the tangent surface of the
 //! twisted cubic).
 
-use developable::Plane;
+use developable::{Plane, PlaneCurve};
 use glam::DVec4;
 
 use crate::support::{cylinder, pl};

@@ -86,6 +86,12 @@ impl<E: Element> Finite for RationalBSpline<E> {
         self.knots().finite() && self.control_vectors().iter().all(|v| v.is_finite())
     }
 }
+impl<E: Element> Finite for developable::BezierSegment<E> {
+    fn finite(&self) -> bool {
+        self.start.is_finite() && self.end.is_finite() && self.curve.finite()
+    }
+}
+
 impl<T: Finite> Finite for Vec<T> {
     fn finite(&self) -> bool {
         self.iter().all(Finite::finite)
@@ -217,16 +223,16 @@ fn exercise_primitives(r: &Raw, audit: &mut Audit) {
     let pts: Vec<Point> = (0..4)
         .filter_map(|i| {
             audit.ok(
-                "Point::try_from_homogeneous",
-                Point::try_from_homogeneous(r.v4(4 * i)),
+                "Point::from_homogeneous",
+                Point::from_homogeneous(r.v4(4 * i)),
             )
         })
         .collect();
     let pls: Vec<Plane> = (0..4)
         .filter_map(|i| {
             audit.ok(
-                "Plane::try_from_homogeneous",
-                Plane::try_from_homogeneous(r.v4(4 * i + 16)),
+                "Plane::from_homogeneous",
+                Plane::from_homogeneous(r.v4(4 * i + 16)),
             )
         })
         .collect();
@@ -250,7 +256,7 @@ fn exercise_primitives(r: &Raw, audit: &mut Audit) {
         audit.value("projective_distance", d);
     }
     for &p in &pts {
-        audit.value("Point::normalized", p.normalized());
+        audit.value("Point::unit_vector", p.unit_vector());
         audit.value("Point::weight", p.weight());
         let _ = p.is_at_infinity();
         audit.some("Point::to_cartesian", p.to_cartesian());
@@ -270,8 +276,8 @@ fn exercise_primitives(r: &Raw, audit: &mut Audit) {
         }
     }
     for &h in &pls {
-        audit.value("Plane::normalized", h.normalized());
-        audit.some("Plane::unit", h.unit());
+        audit.value("Plane::unit_vector", h.unit_vector());
+        audit.some("Plane::hesse_form", h.hesse_form());
         let _ = h.normal();
         let _ = h.is_at_infinity();
         for &g in &pls {
@@ -298,7 +304,7 @@ fn exercise_primitives(r: &Raw, audit: &mut Audit) {
     if pls.len() >= 2 {
         lines.extend(Line::from_planes(pls[0], pls[1]));
     }
-    let map = audit.ok("Projectivity::try_new", Projectivity::try_new(r.mat(0)));
+    let map = audit.ok("Projectivity::new", Projectivity::new(r.mat(0)));
     let maps: Vec<Projectivity> = [
         map,
         audit.ok(
@@ -359,7 +365,7 @@ fn exercise_knots(r: &Raw, audit: &mut Audit) -> Vec<KnotVector> {
     let mut out = Vec::new();
     let m = r.degree;
     for (i, n) in [(0, 2 * m + 2 + r.count), (7, r.count + m), (13, 2 * m + 2)] {
-        if let Some(kv) = audit.ok("KnotVector::try_new", KnotVector::try_new(r.knots(i, n), m)) {
+        if let Some(kv) = audit.ok("KnotVector::new", KnotVector::new(m, r.knots(i, n))) {
             out.push(kv);
         }
     }
@@ -472,7 +478,7 @@ fn exercise_bezier<E: Element>(c: &RationalBezier<E>, r: &Raw, audit: &mut Audit
     }
     audit.ok("osculating_conic_at_start", c.osculating_conic_at_start());
     audit.ok("osculating_conic_at_end", c.osculating_conic_at_end());
-    if let Ok(map) = Projectivity::try_new(r.mat(8)) {
+    if let Ok(map) = Projectivity::new(r.mat(8)) {
         audit.ok("transformed", c.transformed(&map));
     }
     let elements: Vec<E> = c.elements().collect();
@@ -504,7 +510,7 @@ fn exercise_bspline<E: Element>(c: &RationalBSpline<E>, r: &Raw, audit: &mut Aud
         audit.ok("segment", c.segment(t, r.param(i + 59, a, b)));
         audit.ok("osculating_conic", c.osculating_conic(t));
     }
-    if let Ok(map) = Projectivity::try_new(r.mat(8)) {
+    if let Ok(map) = Projectivity::new(r.mat(8)) {
         audit.ok("transformed", c.transformed(&map));
     }
     let elements: Vec<E> = c.elements().collect();
@@ -520,7 +526,7 @@ fn exercise_bspline<E: Element>(c: &RationalBSpline<E>, r: &Raw, audit: &mut Aud
         RationalBSpline::from_elements(c.knots().clone(), &elements),
     );
     if let Ok(pieces) = c.bezier_segments() {
-        let pieces: Vec<_> = pieces.into_iter().map(|(_, _, p)| p).collect();
+        let pieces: Vec<_> = pieces.into_iter().map(|s| s.curve).collect();
         audit.ok(
             "from_bezier_pieces",
             RationalBSpline::from_bezier_pieces(c.knots().clone(), &pieces),
@@ -537,14 +543,14 @@ fn exercise_kind<E: Element>(
     let control: Vec<DVec4> = (0..n).map(|i| r.v4(4 * i + r.index)).collect();
     let mut beziers = Vec::new();
     beziers.extend(audit.ok(
-        "RationalBezier::try_new",
-        RationalBezier::<E>::try_new(control.clone()),
+        "RationalBezier::new",
+        RationalBezier::<E>::new(control.clone()),
     ));
     let elements: Vec<E> = (0..n)
-        .filter_map(|i| E::try_from_vector(r.v4(4 * i)).ok())
+        .filter_map(|i| E::from_vector(r.v4(4 * i)).ok())
         .collect();
     let frames: Vec<E> = (0..n.saturating_sub(1))
-        .filter_map(|i| E::try_from_vector(r.v4(4 * i + 2)).ok())
+        .filter_map(|i| E::from_vector(r.v4(4 * i + 2)).ok())
         .collect();
     beziers.extend(audit.ok(
         "RationalBezier::from_frames",
@@ -555,14 +561,14 @@ fn exercise_kind<E: Element>(
         let count = kv.control_count();
         let control: Vec<DVec4> = (0..count).map(|i| r.v4(3 * i + r.index)).collect();
         splines.extend(audit.ok(
-            "RationalBSpline::try_new",
-            RationalBSpline::<E>::try_new(kv.clone(), control),
+            "RationalBSpline::new",
+            RationalBSpline::<E>::new(kv.clone(), control),
         ));
         let elements: Vec<E> = (0..count)
-            .filter_map(|i| E::try_from_vector(r.v4(3 * i + 1)).ok())
+            .filter_map(|i| E::from_vector(r.v4(3 * i + 1)).ok())
             .collect();
         let frames: Vec<E> = (0..count.saturating_sub(1))
-            .filter_map(|i| E::try_from_vector(r.v4(3 * i + 2)).ok())
+            .filter_map(|i| E::from_vector(r.v4(3 * i + 2)).ok())
             .collect();
         splines.extend(audit.ok(
             "RationalBSpline::from_frames",
@@ -582,8 +588,8 @@ fn exercise_everything(r: &Raw, strict: bool) -> Vec<String> {
     for i in 0..4 {
         let _ = bernstein(r.degree.min(MAX_DEGREE), i, r.at(i));
     }
-    let plane = Plane::try_from_homogeneous(r.v4(33)).ok();
-    let point = Point::try_from_homogeneous(r.v4(37)).ok();
+    let plane = Plane::from_homogeneous(r.v4(33)).ok();
+    let point = Point::from_homogeneous(r.v4(37)).ok();
     let (beziers, splines) = exercise_kind::<Point>(r, &knots, &mut audit);
     for c in &beziers {
         exercise_curve(c, r, plane, &mut audit);

@@ -351,7 +351,7 @@ fn osculating_conic_near_the_end_is_accurate() {
 fn contact_check_detects_a_wrong_conic() {
     let c = sample_bezier::<Point>();
     let b = c.control_vectors();
-    let wrong = RationalBezier::<Point>::try_new(vec![b[0], b[1], b[2]]).unwrap();
+    let wrong = RationalBezier::<Point>::new(vec![b[0], b[1], b[2]]).unwrap();
     let u = derivs3(&c, 0.0).unwrap();
     assert!(is_failure(check_contact(
         u,

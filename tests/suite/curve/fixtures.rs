@@ -32,7 +32,7 @@ use crate::support::*;
 // ---------------------------------------------------------------------------
 
 fn nurbs_book_knots() -> KnotVector {
-    KnotVector::try_new(vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.], 2).unwrap()
+    KnotVector::new(2, vec![0., 0., 0., 1., 2., 3., 4., 4., 5., 5., 5.]).unwrap()
 }
 
 /// The closed forms of N_{i,2} and N′_{i,2} on U = {0,0,0,1,2,3,4,4,5,5,5}
@@ -109,7 +109,7 @@ fn indicator_curve(j: usize) -> RationalBSpline<Point> {
     let control = (0..8)
         .map(|i| DVec4::new(if i == j { 1.0 } else { 0.0 }, 0.0, 0.0, 1.0))
         .collect();
-    RationalBSpline::try_new(nurbs_book_knots(), control).unwrap()
+    RationalBSpline::new(nurbs_book_knots(), control).unwrap()
 }
 
 /// All eight closed-form pieces and their derivatives on a grid that
@@ -243,9 +243,9 @@ fn nurbs_full_circle() {
         .map(|&(x, y)| c + r * (x * u + y * v))
         .collect();
     let weights = [1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0];
-    let knots = KnotVector::try_new(
-        vec![0., 0., 0., 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1., 1., 1.],
+    let knots = KnotVector::new(
         2,
+        vec![0., 0., 0., 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1., 1., 1.],
     )
     .unwrap();
     let circle = BSplineCurve::from_weighted(knots, &points, &weights).unwrap();
@@ -300,8 +300,7 @@ fn quarter_circle_from_frames() {
     let h = |x: f64, y: f64| Plane::from_equation(x, y, 0.0, -1.0).unwrap();
     let planes = [h(1.0, 0.0), h(1.0, 1.0), h(0.0, 1.0)];
     let v = planes.map(|p| p.homogeneous());
-    let frames =
-        [v[0] + w * v[1], w * v[1] + v[2]].map(|f| Plane::try_from_homogeneous(f).unwrap());
+    let frames = [v[0] + w * v[1], w * v[1] + v[2]].map(|f| Plane::from_homogeneous(f).unwrap());
     let u = RationalBezier::<Plane>::from_frames(&planes, &frames).unwrap();
     let axis = Point::at_infinity(DVec3::Z).unwrap();
     for step in 0..=10 {
@@ -384,7 +383,7 @@ fn rational_cubic_closed_forms() {
     let m = perspective();
     let base = twisted_cubic();
     let control: Vec<DVec4> = base.control_vectors().iter().map(|&b| m * b).collect();
-    let c = BezierCurve::try_new(control).unwrap();
+    let c = BezierCurve::new(control).unwrap();
     let a = [m * DVec4::W, m * DVec4::X, m * DVec4::Y, m * DVec4::Z];
     for step in 0..=40 {
         let t = step as f64 / 40.0;
@@ -527,7 +526,7 @@ fn compare_with_fd<C: PointCurve>(c: &C, t: f64, h: f64) -> Result<bool, String>
 #[test]
 fn curvature_and_torsion_by_finite_differences_on_fixtures() {
     let cubic = twisted_cubic();
-    let rational = BezierCurve::try_new(
+    let rational = BezierCurve::new(
         cubic
             .control_vectors()
             .iter()

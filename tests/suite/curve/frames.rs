@@ -23,7 +23,7 @@ fn legs_well_conditioned(v: &[DVec4]) -> bool {
 fn rescaled<E: Element>(elements: impl Iterator<Item = E>, factors: &[f64]) -> Vec<E> {
     elements
         .zip(factors.iter().cycle())
-        .map(|(e, &f)| E::try_from_vector(f * e.vector()).expect("non-zero"))
+        .map(|(e, &f)| E::from_vector(f * e.vector()).expect("non-zero"))
         .collect()
 }
 
@@ -79,7 +79,7 @@ fn check_frames<E: Element, C: RationalCurve<Element = E>>(
     let new_frames: Vec<E> = (0..n - 1)
         .map(|i| {
             let (alpha, beta) = coeffs[i % coeffs.len()];
-            E::try_from_vector(alpha * v[i] + beta * v[i + 1]).expect("non-zero frame")
+            E::from_vector(alpha * v[i] + beta * v[i + 1]).expect("non-zero frame")
         })
         .collect();
     let built = build(&elements, &new_frames)?;
@@ -121,26 +121,26 @@ proptest! {
     #[test]
     fn frames_round_trip_bezier_points(c in bezier::<Point>(), f in prop::collection::vec(factor(0.1..10.0), 2..8), k in frame_coefficients()) {
         check_frames(&c, c.elements().collect(), RationalBezier::from_frames,
-            |v| RationalBezier::try_new(v).unwrap(), &f, &k)?;
+            |v| RationalBezier::new(v).unwrap(), &f, &k)?;
     }
 
     #[test]
     fn frames_round_trip_bezier_planes(c in bezier::<Plane>(), f in prop::collection::vec(factor(0.1..10.0), 2..8), k in frame_coefficients()) {
         check_frames(&c, c.elements().collect(), RationalBezier::from_frames,
-            |v| RationalBezier::try_new(v).unwrap(), &f, &k)?;
+            |v| RationalBezier::new(v).unwrap(), &f, &k)?;
     }
 
     #[test]
     fn frames_round_trip_bspline_points(c in bspline::<Point>(), f in prop::collection::vec(factor(0.1..10.0), 2..8), k in frame_coefficients()) {
         let kv = c.knots().clone();
         check_frames(&c, c.elements().collect(), |e, f| RationalBSpline::from_frames(kv.clone(), e, f),
-            |v| RationalBSpline::try_new(kv.clone(), v).unwrap(), &f, &k)?;
+            |v| RationalBSpline::new(kv.clone(), v).unwrap(), &f, &k)?;
     }
 
     #[test]
     fn frames_round_trip_bspline_planes(c in bspline::<Plane>(), f in prop::collection::vec(factor(0.1..10.0), 2..8), k in frame_coefficients()) {
         let kv = c.knots().clone();
         check_frames(&c, c.elements().collect(), |e, f| RationalBSpline::from_frames(kv.clone(), e, f),
-            |v| RationalBSpline::try_new(kv.clone(), v).unwrap(), &f, &k)?;
+            |v| RationalBSpline::new(kv.clone(), v).unwrap(), &f, &k)?;
     }
 }

@@ -129,7 +129,7 @@ fn check_insert_knot<E: Element>(c: &RationalBSpline<E>, t: f64) -> Result<(), T
     let mut expected = kv.knots().to_vec();
     expected.push(t);
     expected.sort_by(f64::total_cmp);
-    let valid = KnotVector::try_new(expected.clone(), kv.degree()).is_ok();
+    let valid = KnotVector::new(kv.degree(), expected.clone()).is_ok();
     if valid {
         prop_assert!(before < max_multiplicity(kv, t) && t != a && t != b);
     }
@@ -173,7 +173,7 @@ fn check_refine<E: Element>(
         }
         // Only a knot vector that breaks the multiplicity bounds may be refused.
         Err(e) => prop_assert!(
-            KnotVector::try_new(expected.clone(), kv.degree()).is_err(),
+            KnotVector::new(kv.degree(), expected.clone()).is_err(),
             "refine({new:?}) failed: {e}"
         ),
     }
@@ -218,10 +218,10 @@ fn check_bezier_extraction<E: Element>(c: &RationalBSpline<E>) -> Result<(), Tes
         .collect();
     let pieces = c.bezier_segments()?;
     prop_assert_eq!(pieces.len(), values.len() - 1);
-    for (i, (p, q, piece)) in pieces.iter().enumerate() {
-        prop_assert_eq!((*p, *q), (values[i], values[i + 1]));
+    for (i, segment) in pieces.iter().enumerate() {
+        let (p, q, piece) = (segment.start, segment.end, &segment.curve);
+        prop_assert_eq!((p, q), (values[i], values[i + 1]));
         prop_assert_eq!(piece.degree(), c.degree());
-        let (p, q) = (*p, *q);
         assert_same_curve(
             piece,
             c,
@@ -232,7 +232,7 @@ fn check_bezier_extraction<E: Element>(c: &RationalBSpline<E>) -> Result<(), Tes
         )?;
     }
     // And back: the B-spline over the same knots with these pieces.
-    let bare: Vec<RationalBezier<E>> = pieces.into_iter().map(|(_, _, b)| b).collect();
+    let bare: Vec<RationalBezier<E>> = pieces.into_iter().map(|s| s.curve).collect();
     let back = RationalBSpline::from_bezier_pieces(c.knots().clone(), &bare)?;
     assert_same_curve(c, &back, &params(c), |x| x, TOL_SAME, "from_bezier_pieces")?;
     for (x, y) in c.control_vectors().iter().zip(back.control_vectors()) {
@@ -489,8 +489,8 @@ fn check_documented_domain_ends<E: Element>(
 /// documented domain end failed with `ParameterOutOfDomain`.
 #[test]
 fn reversed_keeps_the_domain_ends() {
-    let kv = KnotVector::try_new(vec![0.1, 0.1, 0.3, 0.3], 1).unwrap();
-    let u = RationalBSpline::<Plane>::try_new(kv, vec![DVec4::X, DVec4::Y]).unwrap();
+    let kv = KnotVector::new(1, vec![0.1, 0.1, 0.3, 0.3]).unwrap();
+    let u = RationalBSpline::<Plane>::new(kv, vec![DVec4::X, DVec4::Y]).unwrap();
     let r = u.reversed();
     assert_eq!(r.domain(), (0.1, 0.3));
     assert!(r.eval_homogeneous(0.1).is_ok());
@@ -502,7 +502,7 @@ fn reversed_keeps_the_domain_ends() {
 #[test]
 fn reparameterized_keeps_the_domain_ends() {
     let kv = KnotVector::clamped_uniform(1, 2).unwrap();
-    let u = RationalBSpline::<Plane>::try_new(kv, vec![DVec4::X, DVec4::Y]).unwrap();
+    let u = RationalBSpline::<Plane>::new(kv, vec![DVec4::X, DVec4::Y]).unwrap();
     let v = u.reparameterized(0.2, 0.9).unwrap();
     assert_eq!(v.domain(), (0.2, 0.9));
     assert!(v.eval_homogeneous(0.9).is_ok());
@@ -528,7 +528,7 @@ fn same_curve_check_detects_small_changes() {
     let c = sample_bezier::<Point>();
     let mut v = c.control_vectors().to_vec();
     v[1] *= 1.0 + 1e-6;
-    let d = RationalBezier::<Point>::try_new(v).unwrap();
+    let d = RationalBezier::<Point>::new(v).unwrap();
     let ts = params(&c);
     assert!(is_failure(assert_same_curve(
         &c,
@@ -539,7 +539,7 @@ fn same_curve_check_detects_small_changes() {
         "weight"
     )));
     let scaled =
-        RationalBezier::<Point>::try_new(c.control_vectors().iter().map(|&x| -3.0 * x).collect())
+        RationalBezier::<Point>::new(c.control_vectors().iter().map(|&x| -3.0 * x).collect())
             .unwrap();
     assert!(assert_same_curve(&c, &scaled, &ts, |x| x, TOL_SAME, "factor").is_ok());
     let f: Vec<DVec4> = ts.iter().map(|&t| c.eval_homogeneous(t).unwrap()).collect();

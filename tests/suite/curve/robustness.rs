@@ -28,51 +28,48 @@ const BAD_PARAMETERS: [f64; 7] = [NAN, INF, -INF, -0.1, 1.1, -1e300, 1e300];
 #[test]
 fn knot_vector_rejects_bad_input() {
     let ok = vec![0., 0., 0., 1., 2., 2., 2.];
-    assert!(KnotVector::try_new(ok.clone(), 2).is_ok());
+    assert!(KnotVector::new(2, ok.clone()).is_ok());
     for bad in [NAN, INF, -INF] {
         for i in 0..ok.len() {
             let mut k = ok.clone();
             k[i] = bad;
             assert!(
-                matches!(
-                    KnotVector::try_new(k.clone(), 2),
-                    Err(Error::NonFinite { .. })
-                ),
+                matches!(KnotVector::new(2, k.clone()), Err(Error::NonFinite { .. })),
                 "{k:?}"
             );
         }
     }
     assert!(matches!(
-        KnotVector::try_new(vec![0., 0., 0., 2., 1., 2., 2.], 2),
+        KnotVector::new(2, vec![0., 0., 0., 2., 1., 2., 2.]),
         Err(Error::KnotsDecreasing { index: 4, .. })
     ));
     assert!(matches!(
-        KnotVector::try_new(vec![0., 0., 1., 1.], 0),
+        KnotVector::new(0, vec![0., 0., 1., 1.]),
         Err(Error::Degree { .. })
     ));
     assert!(matches!(
-        KnotVector::try_new(vec![0.0; 2 * MAX_DEGREE + 4], MAX_DEGREE + 1),
+        KnotVector::new(MAX_DEGREE + 1, vec![0.0; 2 * MAX_DEGREE + 4]),
         Err(Error::Degree { .. })
     ));
     assert!(matches!(
-        KnotVector::try_new(vec![0., 0., 1., 1.], 2),
-        Err(Error::Count { .. })
+        KnotVector::new(2, vec![0., 0., 1., 1.]),
+        Err(Error::TooFew { .. })
     ));
     assert!(matches!(
-        KnotVector::try_new(vec![], 1),
-        Err(Error::Count { .. })
+        KnotVector::new(1, vec![]),
+        Err(Error::TooFew { .. })
     ));
     assert!(matches!(
-        KnotVector::try_new(vec![0., 0., 0., 0., 1., 1., 1.], 2),
+        KnotVector::new(2, vec![0., 0., 0., 0., 1., 1., 1.]),
         Err(Error::KnotMultiplicity { .. })
     ));
     assert!(matches!(
-        KnotVector::try_new(vec![0., 0., 0., 1., 1., 1., 2., 2., 2.], 2),
+        KnotVector::new(2, vec![0., 0., 0., 1., 1., 1., 2., 2., 2.]),
         Err(Error::KnotMultiplicity { .. })
     ));
-    assert!(KnotVector::try_new(vec![1.0; 6], 2).is_err()); // empty domain
+    assert!(KnotVector::new(2, vec![1.0; 6]).is_err()); // empty domain
     assert!(matches!(
-        KnotVector::try_new(vec![0., 1., 2., 2., 3., 4., 5.], 2),
+        KnotVector::new(2, vec![0., 1., 2., 2., 3., 4., 5.]),
         Err(Error::EmptyEndSpan { .. })
     ));
     assert!(KnotVector::clamped_uniform(0, 3).is_err());
@@ -84,7 +81,7 @@ fn knot_vector_rejects_bad_input() {
 
 #[test]
 fn knot_vector_queries_reject_bad_parameters() {
-    let kv = KnotVector::try_new(vec![0., 0., 0., 1., 2., 2., 2.], 2).unwrap();
+    let kv = KnotVector::new(2, vec![0., 0., 0., 1., 2., 2., 2.]).unwrap();
     let mut n = [0.0; 3];
     for t in [NAN, INF, -INF, -0.5, 2.5] {
         assert!(
@@ -119,52 +116,49 @@ fn huge_degrees_and_counts_are_errors_not_aborts() {
 // ---------------------------------------------------------------------------
 
 fn check_bezier_constructors<E: Element>() {
-    assert!(RationalBezier::<E>::try_new(vec![]).is_err());
+    assert!(RationalBezier::<E>::new(vec![]).is_err());
     assert!(matches!(
-        RationalBezier::<E>::try_new(vec![DVec4::W]),
+        RationalBezier::<E>::new(vec![DVec4::W]),
         Err(Error::Degree { .. })
     ));
     assert!(matches!(
-        RationalBezier::<E>::try_new(vec![DVec4::W; MAX_DEGREE + 2]),
+        RationalBezier::<E>::new(vec![DVec4::W; MAX_DEGREE + 2]),
         Err(Error::Degree { .. })
     ));
-    assert!(RationalBezier::<E>::try_new(vec![DVec4::W; MAX_DEGREE + 1]).is_ok());
+    assert!(RationalBezier::<E>::new(vec![DVec4::W; MAX_DEGREE + 1]).is_ok());
     for bad in bad_vectors() {
         for i in 0..3 {
             let mut v = vec![DVec4::W, DVec4::X, DVec4::Y];
             v[i] = bad;
-            assert!(RationalBezier::<E>::try_new(v).is_err(), "{bad} at {i}");
+            assert!(RationalBezier::<E>::new(v).is_err(), "{bad} at {i}");
         }
     }
     assert!(RationalBezier::<E>::from_elements(&[]).is_err());
-    let e = E::try_from_vector(DVec4::W).unwrap();
+    let e = E::from_vector(DVec4::W).unwrap();
     assert!(RationalBezier::<E>::from_elements(&[e]).is_err());
 }
 
 fn check_bspline_constructors<E: Element>() {
     let kv = KnotVector::clamped_uniform(2, 4).unwrap();
     assert!(matches!(
-        RationalBSpline::<E>::try_new(kv.clone(), vec![DVec4::W; 3]),
+        RationalBSpline::<E>::new(kv.clone(), vec![DVec4::W; 3]),
         Err(Error::Count { .. })
     ));
-    assert!(RationalBSpline::<E>::try_new(kv.clone(), vec![DVec4::W; 5]).is_err());
-    assert!(RationalBSpline::<E>::try_new(kv.clone(), vec![]).is_err());
+    assert!(RationalBSpline::<E>::new(kv.clone(), vec![DVec4::W; 5]).is_err());
+    assert!(RationalBSpline::<E>::new(kv.clone(), vec![]).is_err());
     for bad in bad_vectors() {
         let mut v = vec![DVec4::W; 4];
         v[2] = bad;
-        assert!(
-            RationalBSpline::<E>::try_new(kv.clone(), v).is_err(),
-            "{bad}"
-        );
+        assert!(RationalBSpline::<E>::new(kv.clone(), v).is_err(), "{bad}");
     }
-    let e = E::try_from_vector(DVec4::W).unwrap();
+    let e = E::from_vector(DVec4::W).unwrap();
     assert!(RationalBSpline::<E>::from_elements(kv.clone(), &[e; 3]).is_err());
 }
 
 /// Frames: count mismatch, too few elements, a frame off its leg, a frame
 /// at an end of its leg, two coincident consecutive elements.
 fn check_frame_errors<E: Element>() {
-    let el = |v: DVec4| E::try_from_vector(v).unwrap();
+    let el = |v: DVec4| E::from_vector(v).unwrap();
     let (a, b, c) = (
         el(DVec4::W),
         el(DVec4::new(1.0, 0.0, 0.0, 1.0)),
@@ -177,7 +171,7 @@ fn check_frame_errors<E: Element>() {
     ));
     assert!(matches!(
         RationalBezier::from_frames(&[a], &[]),
-        Err(Error::Count { .. })
+        Err(Error::TooFew { .. })
     ));
     assert!(RationalBezier::<E>::from_frames(&[], &[]).is_err());
     assert!(matches!(
@@ -279,7 +273,10 @@ fn check_bad_parameters<C: RationalCurve>(c: &C) {
         );
     }
     let mid = 0.5 * (a + b);
-    assert!(matches!(c.level(mid, m + 1), Err(Error::Degree { .. })));
+    assert!(matches!(
+        c.level(mid, m + 1),
+        Err(Error::LevelOutOfRange { .. })
+    ));
     assert!(c.level(mid, usize::MAX).is_err());
     assert!(matches!(
         c.level_into(mid, 0, &mut [DVec4::ZERO; 1]),
@@ -311,9 +308,9 @@ fn check_bezier_operations<E: Element>(c: &RationalBezier<E>) {
     for t in [NAN, -0.1, 1.1, INF] {
         assert!(c.osculating_conic(t).is_err(), "osculating_conic({t})");
     }
-    let top = RationalBezier::<E>::try_new(vec![DVec4::W; MAX_DEGREE + 1]).unwrap();
+    let top = RationalBezier::<E>::new(vec![DVec4::W; MAX_DEGREE + 1]).unwrap();
     assert!(matches!(top.elevated(), Err(Error::Degree { .. })));
-    let line = RationalBezier::<E>::try_new(vec![DVec4::W, DVec4::X]).unwrap();
+    let line = RationalBezier::<E>::new(vec![DVec4::W, DVec4::X]).unwrap();
     assert!(line.osculating_conic_at_start().is_err());
     assert!(line.osculating_conic_at_end().is_err());
     assert!(line.osculating_conic(0.5).is_err());
@@ -369,10 +366,10 @@ fn check_bspline_operations<E: Element>(c: &RationalBSpline<E>) {
         );
     }
     let kv = KnotVector::clamped_uniform(MAX_DEGREE, MAX_DEGREE + 1).unwrap();
-    let top = RationalBSpline::<E>::try_new(kv, vec![DVec4::W; MAX_DEGREE + 1]).unwrap();
+    let top = RationalBSpline::<E>::new(kv, vec![DVec4::W; MAX_DEGREE + 1]).unwrap();
     assert!(matches!(top.elevated(), Err(Error::Degree { .. })));
     let kv = KnotVector::clamped_uniform(1, 3).unwrap();
-    let polyline = RationalBSpline::<E>::try_new(kv, vec![DVec4::W, DVec4::X, DVec4::Y]).unwrap();
+    let polyline = RationalBSpline::<E>::new(kv, vec![DVec4::W, DVec4::X, DVec4::Y]).unwrap();
     assert!(polyline.osculating_conic(0.5).is_err());
     assert!(RationalBSpline::<E>::from_bezier_pieces(c.knots().clone(), &[]).is_err());
 }
@@ -416,17 +413,17 @@ fn curve_evaluators_reject_bad_parameters() {
 #[test]
 fn degenerate_curve_geometry_gives_errors() {
     // A base point: C(1/2) = 0.
-    let c = RationalBezier::<Point>::try_new(vec![
+    let c = RationalBezier::<Point>::new(vec![
         DVec4::new(1.0, 2.0, 0.0, 1.0),
         DVec4::new(-1.0, -2.0, 0.0, -1.0),
     ])
     .unwrap();
     assert!(matches!(c.eval(0.5), Err(Error::BasePoint { .. })));
     assert!(c.point(0.5).is_err() && c.curvature(0.5).is_err());
-    let u = RationalBezier::<Plane>::try_new(vec![DVec4::X, -DVec4::X, DVec4::Y]).unwrap();
+    let u = RationalBezier::<Plane>::new(vec![DVec4::X, -DVec4::X, DVec4::Y]).unwrap();
     let _ = u.split(0.5); // a base point at the split: any result, but no panic
     // A point at infinity: w(t) = 1 − 2t vanishes at 1/2.
-    let c = RationalBezier::<Point>::try_new(vec![
+    let c = RationalBezier::<Point>::new(vec![
         DVec4::new(0.0, 0.0, 0.0, 1.0),
         DVec4::new(1.0, 1.0, 0.0, -1.0),
     ])
@@ -436,13 +433,12 @@ fn degenerate_curve_geometry_gives_errors() {
     assert!(c.cartesian_derivatives(0.5).is_err());
     assert!(c.curvature(0.5).is_err() && c.torsion(0.5).is_err());
     // A stationary point: B₀ = B₁ gives C′(0) = 0.
-    let c =
-        RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::W, DVec4::new(1.0, 1.0, 0.0, 1.0)])
-            .unwrap();
+    let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::W, DVec4::new(1.0, 1.0, 0.0, 1.0)])
+        .unwrap();
     assert!(c.curvature(0.0).is_err());
     assert!(c.tangent_line(0.0).is_err());
     // A straight line: no osculating plane, no torsion.
-    let c = RationalBezier::<Point>::try_new(vec![
+    let c = RationalBezier::<Point>::new(vec![
         DVec4::W,
         DVec4::new(1.0, 0.0, 0.0, 2.0),
         DVec4::new(3.0, 0.0, 0.0, 1.0),
@@ -451,24 +447,22 @@ fn degenerate_curve_geometry_gives_errors() {
     assert_eq!(c.curvature(0.3).unwrap(), 0.0);
     assert!(c.torsion(0.3).is_err());
     assert!(c.osculating_plane(0.3).is_err());
-    let line = RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::X]).unwrap();
+    let line = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::X]).unwrap();
     assert!(line.osculating_plane(0.5).is_err());
     // Plane curves: a pencil (degree 1) has no point of regression; three
     // planes of one pencil share a line; coincident penultimate planes.
-    let pencil = DualBezier::try_new(vec![DVec4::X, DVec4::Y]).unwrap();
+    let pencil = DualBezier::new(vec![DVec4::X, DVec4::Y]).unwrap();
     assert!(pencil.regression_point(0.5).is_err());
-    let flat =
-        DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(1.0, 1.0, 0.0, 0.0)]).unwrap();
+    let flat = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(1.0, 1.0, 0.0, 0.0)]).unwrap();
     assert!(flat.regression_point(0.5).is_err());
-    let cusp = DualBezier::try_new(vec![DVec4::X, DVec4::X, DVec4::Y]).unwrap();
+    let cusp = DualBezier::new(vec![DVec4::X, DVec4::X, DVec4::Y]).unwrap();
     assert!(cusp.generator(0.0).is_err());
     for t in [NAN, 2.0] {
         assert!(flat.tangent_plane(t).is_err() && flat.generator(t).is_err());
         assert!(flat.regression_point(t).is_err());
     }
     // roots of a curve lying in the dual element: None, not an endless list.
-    let c =
-        RationalBezier::<Point>::try_new(vec![DVec4::W, DVec4::new(1.0, 1.0, 0.0, 1.0)]).unwrap();
+    let c = RationalBezier::<Point>::new(vec![DVec4::W, DVec4::new(1.0, 1.0, 0.0, 1.0)]).unwrap();
     assert!(c.roots(Plane::XY).is_none());
 }
 
@@ -491,7 +485,7 @@ fn curves_are_scale_free() {
     assert!(!roots.is_empty(), "fixture must have roots");
     for s in SCALES {
         let scaled =
-            RationalBezier::<Point>::try_new(c.control_vectors().iter().map(|&v| s * v).collect())
+            RationalBezier::<Point>::new(c.control_vectors().iter().map(|&v| s * v).collect())
                 .unwrap();
         for t in [0.0, 0.3, 1.0] {
             let p = scaled
@@ -509,7 +503,7 @@ fn curves_are_scale_free() {
             .roots(h)
             .unwrap_or_else(|| panic!("λ = {s}: roots None"));
         assert_eq!(r.len(), roots.len(), "λ = {s}: {r:?} vs {roots:?}");
-        let big_h = Plane::try_from_homogeneous(s * h.homogeneous()).unwrap();
+        let big_h = Plane::from_homogeneous(s * h.homogeneous()).unwrap();
         let r = c
             .roots(big_h)
             .unwrap_or_else(|| panic!("λ = {s}: roots None for λH"));
@@ -540,11 +534,11 @@ fn bernstein_within_the_supported_degrees_is_finite() {
 /// (an `Err`) or every basis value is finite.
 #[test]
 fn subnormal_knot_spans_give_finite_basis() {
-    if let Ok(kv) = KnotVector::try_new(vec![0.0, 5e-324, 1.0, 1.0], 1) {
+    if let Ok(kv) = KnotVector::new(1, vec![0.0, 5e-324, 1.0, 1.0]) {
         let n = kv.basis_function(0, 0.5).unwrap();
         assert!(n.is_finite(), "N₀(0.5) = {n}");
     }
-    if let Ok(kv) = KnotVector::try_new(vec![0.0, 0.0, 0.0, 5e-324, 1.0, 1.0, 1.0], 2) {
+    if let Ok(kv) = KnotVector::new(2, vec![0.0, 0.0, 0.0, 5e-324, 1.0, 1.0, 1.0]) {
         let mut out = [0.0; 3];
         if kv.basis(0.0, &mut out).is_ok() {
             assert!(out.iter().all(|x| x.is_finite()), "basis(0) = {out:?}");
@@ -566,11 +560,11 @@ fn overflowing_derivatives_are_errors() {
         vec![0.0, 0.0, 0.0, 1e-160, 1e-150, 1e-150, 1e-150],
     ];
     for k in knots {
-        let Ok(kv) = KnotVector::try_new(k.clone(), 2) else {
+        let Ok(kv) = KnotVector::new(2, k.clone()) else {
             continue; // rejected: fine
         };
         let t = 0.5 * kv.knots()[3];
-        let c = RationalBSpline::<Point>::try_new(kv, vec![DVec4::W, DVec4::X, DVec4::Y, DVec4::Z])
+        let c = RationalBSpline::<Point>::new(kv, vec![DVec4::W, DVec4::X, DVec4::Y, DVec4::Z])
             .unwrap();
         let d = c.derivative(t, 2);
         assert!(d.as_ref().map_or(true, |v| v.is_finite()), "{k:?}: {d:?}");

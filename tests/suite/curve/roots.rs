@@ -94,7 +94,7 @@ fn check_root_through_curve<C: RationalCurve>(
     prop_assume!(hv.length() >= 0.1); // raw not nearly ∥ C(t₀)
     let slope = hv.dot(d[1]).abs();
     prop_assume!(slope >= 1e-3 * hv.length() * c.scale());
-    let h = <C::Element as Element>::Dual::try_from_vector(hv)?;
+    let h = <C::Element as Element>::Dual::from_vector(hv)?;
     let roots = check_variation_diminishing(c, h)?;
     prop_assert!(
         roots.iter().any(|&r| (r - t0).abs() <= 1e-9),
@@ -117,7 +117,7 @@ fn check_roots_identically_zero<E: Element>(
     let Some(curve) = build(projected) else {
         return Err(fail("curve rejected"));
     };
-    let dual = E::Dual::try_from_vector(h)?;
+    let dual = E::Dual::from_vector(h)?;
     prop_assert!(
         curve.roots(dual).is_none(),
         "expected None, got {:?}",
@@ -170,10 +170,10 @@ proptest! {
     fn roots_of_a_curve_inside_the_dual_element(c in bspline::<Point>(), u in bezier::<Plane>(), raw in homogeneous()) {
         let kv = c.knots().clone();
         check_roots_identically_zero::<Point>(c.control_vectors().to_vec(), raw, |v| {
-            RationalBSpline::<Point>::try_new(kv.clone(), v).ok().map(|c| Box::new(c) as _)
+            RationalBSpline::<Point>::new(kv.clone(), v).ok().map(|c| Box::new(c) as _)
         })?;
         check_roots_identically_zero::<Plane>(u.control_vectors().to_vec(), raw, |v| {
-            RationalBezier::<Plane>::try_new(v).ok().map(|c| Box::new(c) as _)
+            RationalBezier::<Plane>::new(v).ok().map(|c| Box::new(c) as _)
         })?;
     }
 }

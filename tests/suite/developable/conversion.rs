@@ -257,7 +257,7 @@ fn check_generators<D: Developable>(c: &D, seeds: &ReferenceSeeds) -> Result<(),
     enough(checked, ts.len(), "generator samples")
 }
 
-/// `to_tensor_product_with_ratio(α, β, λ)` is the same patch with the
+/// `to_tensor_product_with(α, β, &Conversion { ratio: λ, ..Conversion::default() })` is the same patch with the
 /// generators reparameterized: `S_λ`(t, u) = (1 − u + λu)·S₁(t, v) with
 /// v = λu/((1 − u) + λu) — the rows (1 − u)·A + u·λB and (1 − v)·A + v·B.
 fn check_ratio<D: Developable>(
@@ -552,10 +552,10 @@ fn check_per_span(c: &DualBSpline, seeds: &ReferenceSeeds) -> Result<(), TestCas
         let h = hi - lo;
         let seg = c.segment(lo, hi).map_err(fail)?;
         prop_assert_eq!(seg.knots().distinct(), vec![(lo, m + 1), (hi, m + 1)]);
-        let bez = DualBezier::try_new(seg.control_vectors().to_vec()).map_err(fail)?;
+        let bez = DualBezier::new(seg.control_vectors().to_vec()).map_err(fail)?;
         // The whole patch converted, so every span must.
         let piece = bez
-            .to_tensor_product(alpha, beta)
+            .convert(alpha, beta, 1.0)
             .map_err(|e| fail(format!("span [{lo}, {hi}] does not convert: {e}")))?;
         let mut f = Vec::new();
         let mut g = Vec::new();

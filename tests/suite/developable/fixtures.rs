@@ -14,8 +14,8 @@
 //! most comparisons are at rounding level (≈ 1e-14 relative).
 
 use developable::{
-    DevelopableKind, DualBezier, Element, Error, FrameChoice, Line, Plane, PlaneCurve, Point,
-    PointCurve, Projectivity, RationalCurve,
+    Conversion, DevelopableKind, DualBezier, Element, Error, FrameChoice, Line, Plane, PlaneCurve,
+    Point, PointCurve, Projectivity, RationalCurve, SectionLines,
 };
 use glam::{DVec3, DVec4};
 
@@ -86,7 +86,22 @@ fn twisted_cubic_line_of_regression_is_the_cubic() {
 fn twisted_cubic_tangent_surface_between_two_planes() {
     let u = osculating_planes();
     let (alpha, beta) = (pl(1.0, 0.0, 0.0, 1.0), pl(1.0, 0.0, 0.0, -2.0)); // x = −1, x = 2
-    let s = u.to_tensor_product(alpha, beta).unwrap();
+    // Every generator passes its point of regression (x = t) between the
+    // planes: the patch holds both sheets and the cuspidal edge, refused by
+    // default and exact when asked for.
+    assert_eq!(
+        u.to_tensor_product(alpha, beta),
+        Err(Error::CuspidalEdge {
+            start: 0.0,
+            end: 1.0
+        })
+    );
+    assert_eq!(u.cuspidal_intervals(alpha, beta).unwrap(), [(0.0, 1.0)]);
+    let both_sheets = Conversion {
+        allow_cuspidal_edge: true,
+        ..Conversion::default()
+    };
+    let s = u.to_tensor_product_with(alpha, beta, &both_sheets).unwrap();
     assert_eq!(s.degrees(), (4, 1));
     assert_eq!(s.control_counts(), (5, 2));
     for t in grid(12) {
@@ -139,7 +154,10 @@ fn twisted_cubic_sections_and_section_lines() {
         let e = DVec3::new(-1.0, -t * t - 2.0 * t, -2.0 * t.powi(3) - 3.0 * t * t);
         assert!((p - e).length() <= 1e-14, "section at {t}: {p}");
     }
-    let (lines, frames) = u.section_lines(gamma).unwrap();
+    let SectionLines {
+        control: lines,
+        frames,
+    } = u.section_lines(gamma).unwrap();
     assert_eq!((lines.len(), frames.len()), (4, 3));
     for (i, (l, d)) in lines.iter().zip(u.elements()).enumerate() {
         assert!(l.lies_in(gamma) && l.lies_in(d), "control line {i}");
@@ -158,7 +176,7 @@ fn twisted_cubic_sections_and_section_lines() {
 /// generators are the cubic's tangents. (The planes of
 /// [`osculating_planes`], oppositely oriented.)
 fn dual_twisted_cubic() -> DualBezier {
-    DualBezier::try_new(vec![
+    DualBezier::new(vec![
         DVec4::new(0.0, 0.0, 1.0, 0.0),
         DVec4::new(0.0, -1.0, 1.0, 0.0),
         DVec4::new(1.0, -2.0, 1.0, 0.0),
@@ -177,7 +195,7 @@ fn dual_twisted_cubic_regression_and_generators() {
         assert!(
             u.tangent_plane(t)
                 .unwrap()
-                .coincides_within(Plane::try_from_homogeneous(v).unwrap(), 1e-14)
+                .coincides_within(Plane::from_homogeneous(v).unwrap(), 1e-14)
         );
         let c = DVec3::new(t, t * t, t.powi(3));
         let r = u.regression_point(t).unwrap();
@@ -413,7 +431,7 @@ fn cone_and_cylinder() {
         .iter()
         .map(|&n| Plane::from_point_normal(vertex, n).unwrap().homogeneous())
         .collect();
-    let cone = DualBezier::try_new(cone).unwrap();
+    let cone = DualBezier::new(cone).unwrap();
     let v = Point::from_cartesian(vertex).unwrap();
     let d = DVec3::new(0.3, -0.4, 1.0);
     // Normals orthogonal to d: the planes contain the direction d.
@@ -422,7 +440,7 @@ fn cone_and_cylinder() {
         .enumerate()
         .map(|(i, &n)| (n - n.dot(d) / d.length_squared() * d).extend(i as f64 - 1.5))
         .collect();
-    let cylinder = DualBezier::try_new(cylinder).unwrap();
+    let cylinder = DualBezier::new(cylinder).unwrap();
     let direction = Point::at_infinity(d).unwrap();
     for step in 0..=10 {
         let t = step as f64 / 10.0;
@@ -443,7 +461,7 @@ fn perturbed_cylinder(r: f64, delta: f64) -> DualBezier {
     let e = cylinder(r).elevated().unwrap();
     let mut v = e.control_vectors().to_vec();
     v[1].z += delta * v[1].truncate().length();
-    DualBezier::try_new(v).unwrap()
+    DualBezier::new(v).unwrap()
 }
 
 /// The classification measures σ₄/σ₁ relative to the model's size about
@@ -545,7 +563,7 @@ fn perturbed_dual_quadratic_cylinder_is_a_far_cone() {
     // z = −R sin²θ/(δ cos θ).
     let (r, delta) = (2.0, 1e-9);
     let (c, s) = (THETA.cos(), THETA.sin());
-    let u = DualBezier::try_new(vec![
+    let u = DualBezier::new(vec![
         DVec4::new(c, -s, 0.0, -r),
         DVec4::new(1.0, 0.0, delta, -r * c),
         DVec4::new(c, s, 0.0, -r),

@@ -4,13 +4,14 @@
 //!   (also of point curves, at extreme vector and parameter scales);
 //! * the two-view helper with intersecting and parallel reference planes,
 //!   and its errors;
-//! * default frame planes (`Sum`, `Signs`, `Convex`) and the convexity
+//! * default frame planes (`Sum`, `PerLeg`, `Convex`) and the convexity
 //!   criterion.
 
 use developable::{
-    BezierCurve, Continuity, DualBSpline, DualBezier, Element, Error, FrameChoice, KnotVector,
-    Line, Plane, PlaneCurve, Point, Projectivity, RationalBSpline, RationalCurve,
-    default_frame_planes, geometric_continuity, two_view_traces,
+    BezierCurve, Bisector, Continuity, DualBSpline, DualBezier, Element, Error, FrameChoice,
+    KnotVector, Line, Plane, PlaneCurve, Point, Projectivity, RationalBSpline, RationalCurve,
+    ReferencePlane, TwoViewDefect, TwoViewTraces, default_frame_planes, geometric_continuity,
+    two_view_traces,
 };
 use glam::{DVec3, DVec4};
 
@@ -29,7 +30,7 @@ fn g1_continuation_joins_along_the_last_generator() {
         // C₀ is the last plane; C₁ lies in the pencil of the last two.
         assert!(c0.coincides(plane(v[3])));
         assert!(dependence(v[2], v[3], c1.homogeneous()) <= 1e-15);
-        let w = DualBezier::try_new(vec![
+        let w = DualBezier::new(vec![
             c0.homogeneous(),
             c1.homogeneous(),
             DVec4::new(0.2, -0.4, 1.0, -0.8),
@@ -49,8 +50,8 @@ fn g1_continuation_joins_along_the_last_generator() {
         // The converted patches share the generator and the tangent plane along it.
         let (alpha, beta) = (pl(0.0, 0.0, 1.0, 0.5), pl(0.0, 0.0, 1.0, -1.0));
         let (s, q) = (
-            u.to_tensor_product(alpha, beta).unwrap(),
-            w.to_tensor_product(alpha, beta).unwrap(),
+            u.convert(alpha, beta, 1.0).unwrap(),
+            w.convert(alpha, beta, 1.0).unwrap(),
         );
         for e in [0.0, 1.0] {
             let (a, b) = (s.point(1.0, e).unwrap(), q.point(0.0, e).unwrap());
@@ -61,8 +62,7 @@ fn g1_continuation_joins_along_the_last_generator() {
     }
     // C¹: ρ = m/m′ (equal degrees: 1) gives equal first derivatives.
     let [c0, c1] = u.g1_continuation(1.0).unwrap();
-    let w =
-        DualBezier::try_new(vec![c0.homogeneous(), c1.homogeneous(), DVec4::Z, DVec4::X]).unwrap();
+    let w = DualBezier::new(vec![c0.homogeneous(), c1.homogeneous(), DVec4::Z, DVec4::X]).unwrap();
     let (a, b) = (u.derivative(1.0, 1).unwrap(), w.derivative(0.0, 1).unwrap());
     assert!((a - b).length() <= 1e-14, "{a} vs {b}");
 }
@@ -71,8 +71,8 @@ fn g1_continuation_joins_along_the_last_generator() {
 fn g1_continuation_of_an_unclamped_dual_bspline() {
     // The continuation starts from the penultimate de Boor planes at the
     // end of the domain, not from the last control planes.
-    let kv = KnotVector::try_new(vec![0., 1., 2., 3., 4., 5., 6., 7.], 3).unwrap();
-    let u = DualBSpline::try_new(
+    let kv = KnotVector::new(3, vec![0., 1., 2., 3., 4., 5., 6., 7.]).unwrap();
+    let u = DualBSpline::new(
         kv,
         vec![
             DVec4::new(1.0, 0.0, 0.2, -1.0),
@@ -85,7 +85,7 @@ fn g1_continuation_of_an_unclamped_dual_bspline() {
     let (_, end) = u.domain();
     let [c0, c1] = u.g1_continuation(1.5).unwrap();
     assert!(c0.coincides(u.eval(end).unwrap()));
-    let w = DualBezier::try_new(vec![
+    let w = DualBezier::new(vec![
         c0.homogeneous(),
         c1.homogeneous(),
         DVec4::new(0.2, -0.4, 1.0, -0.8),
@@ -105,7 +105,7 @@ fn contact_orders() {
     let (a, b) = u.split(0.4).unwrap();
     assert_eq!(geometric_continuity(&a, &b), Continuity::G2);
     // The same for a dual B-spline split at an interior point.
-    let spline = DualBSpline::try_new(
+    let spline = DualBSpline::new(
         KnotVector::clamped_uniform(3, 6).unwrap(),
         vec![
             DVec4::new(1.0, 0.0, 0.2, -1.0),
@@ -134,7 +134,7 @@ fn contact_orders() {
         .enumerate()
         .map(|(i, v)| 2f64.powi(i as i32) * *v)
         .collect();
-    let moved = DualBezier::try_new(rho).unwrap();
+    let moved = DualBezier::new(rho).unwrap();
     assert!(
         moved
             .eval(1.0 / 3.0)
@@ -145,7 +145,7 @@ fn contact_orders() {
     // … and with all plane vectors negated (the same planes).
     let negated: Vec<DVec4> = b.control_vectors().iter().map(|v| -*v).collect();
     assert_eq!(
-        geometric_continuity(&a, &DualBezier::try_new(negated).unwrap()),
+        geometric_continuity(&a, &DualBezier::new(negated).unwrap()),
         Continuity::G2
     );
     // G¹ but not G²: the right piece with its third plane moved by 1e-6
@@ -153,10 +153,10 @@ fn contact_orders() {
     let mut v = b.control_vectors().to_vec();
     let bump = 1e-6 * v[2].length() * DVec4::new(0.3, -0.5, 0.8, 0.1);
     v[2] += bump;
-    let near = DualBezier::try_new(v).unwrap();
+    let near = DualBezier::new(v).unwrap();
     assert_eq!(geometric_continuity(&a, &near), Continuity::G1);
     // G⁰: the same tangent plane, another generator.
-    let w = DualBezier::try_new(vec![
+    let w = DualBezier::new(vec![
         u.control_vectors()[3],
         DVec4::new(0.0, 0.0, 1.0, -2.0),
         DVec4::new(1.0, 1.0, 0.0, -3.0),
@@ -186,7 +186,7 @@ fn contact_does_not_depend_on_vector_or_parameter_scale() {
     let (a, b) = c.split(0.4).unwrap();
     for scale in [1e200, 1e-200] {
         let scaled =
-            BezierCurve::try_new(b.control_vectors().iter().map(|v| *v * scale).collect()).unwrap();
+            BezierCurve::new(b.control_vectors().iter().map(|v| *v * scale).collect()).unwrap();
         assert_eq!(
             geometric_continuity(&a, &scaled),
             Continuity::G2,
@@ -227,7 +227,11 @@ fn two_view_traces_with_intersecting_planes() {
     let beta = pl(1.0, 0.0, 1.0, -2.0); // x + z = 2
     let (ga, gb) = (pt(1.0, 1.0, 0.0), pt(0.5, 2.0, 1.5));
     for further in [pt(3.0, -1.0, 0.0), pt(-1.0, 0.5, 3.0)] {
-        let (u, ta, tb) = two_view_traces(alpha, beta, ga, gb, further).unwrap();
+        let TwoViewTraces {
+            tangent_plane: u,
+            trace_alpha: ta,
+            trace_beta: tb,
+        } = two_view_traces(alpha, beta, ga, gb, further).unwrap();
         for p in [ga, gb, further] {
             assert!(u.contains(p));
         }
@@ -244,7 +248,11 @@ fn two_view_traces_with_intersecting_planes() {
     }
     // U ∩ α ∩ β at infinity (U: x = z is parallel to α ∩ β, the line
     // x = 2, z = 0): the traces are still exact, without forming that point.
-    let (u, ta, tb) = two_view_traces(
+    let TwoViewTraces {
+        tangent_plane: u,
+        trace_alpha: ta,
+        trace_beta: tb,
+    } = two_view_traces(
         alpha,
         beta,
         pt(0.0, 0.0, 0.0),
@@ -262,7 +270,11 @@ fn two_view_traces_with_parallel_planes() {
     let alpha = Plane::XY;
     let beta = pl(0.0, 0.0, 2.0, -2.0); // z = 1
     let (ga, gb) = (pt(0.0, 0.0, 0.0), pt(1.0, 2.0, 1.0));
-    let (u, ta, tb) = two_view_traces(alpha, beta, ga, gb, pt(1.0, -1.0, 0.0)).unwrap();
+    let TwoViewTraces {
+        tangent_plane: u,
+        trace_alpha: ta,
+        trace_beta: tb,
+    } = two_view_traces(alpha, beta, ga, gb, pt(1.0, -1.0, 0.0)).unwrap();
     assert!(ta.lies_in(u) && ta.lies_in(alpha) && tb.lies_in(u) && tb.lies_in(beta));
     assert!(ta.contains(pt(1.0, -1.0, 0.0)) && tb.contains(gb));
     let (da, db) = (ta.direction().normalize(), tb.direction().normalize());
@@ -282,31 +294,33 @@ fn two_view_traces_errors() {
     let (ga, gb, p) = (pt(0.0, 0.0, 0.0), pt(1.0, 0.0, 1.0), pt(0.0, 1.0, 0.0));
     assert_eq!(
         two_view_traces(alpha, alpha, ga, gb, p),
-        Err(Error::CoincidentReferencePlanes)
+        Err(Error::TwoView(TwoViewDefect::CoincidentReferencePlanes))
     );
     assert!(matches!(
         two_view_traces(alpha, beta, pt(0.0, 0.0, 0.5), gb, p),
-        Err(Error::DegenerateElement { index: 0, .. })
+        Err(Error::TwoView(TwoViewDefect::GAlphaOffAlpha))
     ));
     assert!(matches!(
         two_view_traces(alpha, beta, ga, pt(1.0, 0.0, 0.0), p),
-        Err(Error::DegenerateElement { index: 1, .. })
+        Err(Error::TwoView(TwoViewDefect::GBetaOffBeta))
     ));
     assert!(matches!(
         two_view_traces(alpha, beta, ga, gb, pt(0.0, 1.0, 0.5)),
-        Err(Error::DegenerateElement { index: 2, .. })
+        Err(Error::TwoView(
+            TwoViewDefect::FurtherPointOffReferencePlanes
+        ))
     ));
     // The further point on g (G^α itself: in α and on g).
     assert!(matches!(
         two_view_traces(alpha, beta, ga, gb, ga),
-        Err(Error::DegenerateElement { index: 2, .. })
+        Err(Error::TwoView(TwoViewDefect::FurtherPointOnGenerator))
     ));
     // G^α = G^β: a point of α ∩ β given twice.
     let gamma = pl(1.0, 0.0, 0.0, 0.0); // x = 0, meets α in the y-axis
     let q = pt(0.0, 3.0, 0.0);
     assert_eq!(
         two_view_traces(alpha, gamma, q, q, pt(1.0, 1.0, 0.0)),
-        Err(Error::CoincidentElements { index: 0 })
+        Err(Error::TwoView(TwoViewDefect::CoincidentGeneratorPoints))
     );
     // U = α: g in α (both points on α ∩ γ) and the further point in α.
     assert!(matches!(
@@ -317,7 +331,9 @@ fn two_view_traces_errors() {
             pt(0.0, -2.0, 0.0),
             pt(1.0, 1.0, 0.0)
         ),
-        Err(Error::DegenerateElement { index: 0, .. })
+        Err(Error::TwoView(TwoViewDefect::TangentPlaneIsReference(
+            ReferencePlane::Alpha
+        )))
     ));
 }
 
@@ -330,11 +346,14 @@ fn default_frames_are_bisectors() {
     let planes = prism_planes();
     let unit: Vec<DVec4> = planes
         .iter()
-        .map(|p| p.unit().unwrap().homogeneous())
+        .map(|p| p.hesse_form().unwrap().homogeneous())
         .collect();
     let sum = default_frame_planes(&planes, &FrameChoice::Sum).unwrap();
-    let signs =
-        default_frame_planes(&planes, &FrameChoice::Signs(vec![true, false, true])).unwrap();
+    let signs = default_frame_planes(
+        &planes,
+        &FrameChoice::PerLeg(vec![Bisector::Sum, Bisector::Difference, Bisector::Sum]),
+    )
+    .unwrap();
     for i in 0..3 {
         let line = Line::from_planes(planes[i], planes[i + 1]).unwrap();
         assert!(sum[i].coincides(plane(unit[i] + unit[i + 1])));
@@ -346,13 +365,16 @@ fn default_frames_are_bisectors() {
             assert!((n.dot(a).abs() - n.dot(b).abs()).abs() <= 1e-15);
         }
     }
-    // Signs: `false` picks the other bisector, perpendicular to the first.
+    // PerLeg: `Difference` picks the other bisector, perpendicular to the first.
     assert!(signs[0].coincides(sum[0]) && signs[2].coincides(sum[2]));
     assert!(signs[1].coincides(plane(unit[1] - unit[2])));
     assert!(signs[1].normal().dot(sum[1].normal()).abs() <= 1e-15);
     // The curves built with default frames carry exactly these frames.
-    let u = DualBezier::with_default_frames(&planes, &FrameChoice::Signs(vec![true, false, true]))
-        .unwrap();
+    let u = DualBezier::with_default_frames(
+        &planes,
+        &FrameChoice::PerLeg(vec![Bisector::Sum, Bisector::Difference, Bisector::Sum]),
+    )
+    .unwrap();
     for (i, f) in signs.iter().enumerate() {
         assert!(u.frame(i).unwrap().coincides(*f));
     }
@@ -364,7 +386,7 @@ fn convex_frames_support_the_polyhedron() {
     let inside = Point::ORIGIN;
     let convex = default_frame_planes(&planes, &FrameChoice::Convex { inside }).unwrap();
     // The inside point as a vector of negative weight is the same point.
-    let negative = Point::try_from_homogeneous(-DVec4::W).unwrap();
+    let negative = Point::from_homogeneous(-DVec4::W).unwrap();
     let again = default_frame_planes(&planes, &FrameChoice::Convex { inside: negative }).unwrap();
     for (f, g) in convex.iter().zip(&again) {
         assert!(f.coincides(*g));
@@ -381,7 +403,7 @@ fn convex_frames_support_the_polyhedron() {
         choice[i] = false;
         let sum = default_frame_planes(&planes, &FrameChoice::Sum).unwrap();
         let other = if sum[i].coincides(*f) {
-            default_frame_planes(&planes, &FrameChoice::Signs(choice)).unwrap()[i]
+            default_frame_planes(&planes, &FrameChoice::PerLeg(bisectors(&choice))).unwrap()[i]
         } else {
             sum[i]
         };
@@ -423,7 +445,7 @@ fn convexity_criterion() {
         frames[leg] = if sum[leg].coincides(frames[leg]) {
             let mut choice = vec![true; 3];
             choice[leg] = false;
-            default_frame_planes(&planes, &FrameChoice::Signs(choice)).unwrap()[leg]
+            default_frame_planes(&planes, &FrameChoice::PerLeg(bisectors(&choice))).unwrap()[leg]
         } else {
             sum[leg]
         };
@@ -467,4 +489,18 @@ fn convexity_criterion() {
     )
     .unwrap();
     assert!(spline.satisfies_convexity_criterion(alpha, beta));
+}
+
+/// The per-leg bisectors for a list of signs (`true`: the sum).
+fn bisectors(signs: &[bool]) -> Vec<Bisector> {
+    signs
+        .iter()
+        .map(|&s| {
+            if s {
+                Bisector::Sum
+            } else {
+                Bisector::Difference
+            }
+        })
+        .collect()
 }

@@ -7,7 +7,9 @@
 //!   U ∧ U′ ∧ γ / m, and are the envelopes of the section lines
 //!   (intersection property, checked in a planar frame of γ).
 
-use developable::{DualBSpline, DualBezier, Plane, PlaneCurve, RationalCurve, projective_distance};
+use developable::{
+    DualBSpline, DualBezier, Plane, PlaneCurve, RationalCurve, SectionLines, projective_distance,
+};
 use glam::{DVec3, DVec4};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
@@ -247,7 +249,10 @@ fn check_section<D: Developable>(
         "planar envelope",
     )?;
     // Section lines: traces of the control planes and of the frame planes.
-    let (lines, frame_lines) = c.lines(gamma).map_err(fail)?;
+    let SectionLines {
+        control: lines,
+        frames: frame_lines,
+    } = c.lines(gamma).map_err(fail)?;
     prop_assert_eq!(lines.len(), c.control_vectors().len());
     prop_assert_eq!(frame_lines.len(), frames.len());
     for (i, (l, v)) in lines.iter().zip(c.control_vectors()).enumerate() {

@@ -6,9 +6,9 @@
 //! planes; and products of control vectors of extreme size.
 
 use developable::{
-    DevelopableKind, DualBSpline, DualBezier, Element, Error, FrameChoice, KnotVector, MAX_DEGREE,
-    Plane, PlaneCurve, Point, PointCurve, RationalCurve, RationalSurface, default_frame_planes,
-    projective_distance,
+    Bisector, Conversion, DevelopableKind, DualBSpline, DualBezier, Element, Error, FrameChoice,
+    Index, KnotVector, MAX_DEGREE, Plane, PlaneCurve, Point, PointCurve, RationalCurve,
+    RationalSurface, ReferencePlane, Undefined, default_frame_planes, projective_distance,
 };
 use glam::{DVec3, DVec4};
 
@@ -20,7 +20,7 @@ use crate::support::*;
 
 #[test]
 fn degree_limits() {
-    let line = DualBezier::try_new(vec![DVec4::X, DVec4::new(0.0, 1.0, 0.0, -1.0)]).unwrap();
+    let line = DualBezier::new(vec![DVec4::X, DVec4::new(0.0, 1.0, 0.0, -1.0)]).unwrap();
     let (alpha, beta) = (Plane::XY, pl(0.0, 0.0, 1.0, -1.0));
     let expected = Error::Degree {
         min: 2,
@@ -29,11 +29,18 @@ fn degree_limits() {
     };
     assert_eq!(line.to_tensor_product(alpha, beta), Err(expected.clone()));
     assert_eq!(
-        line.to_tensor_product_with_ratio(alpha, beta, 2.0),
+        line.to_tensor_product_with(
+            alpha,
+            beta,
+            &Conversion {
+                ratio: 2.0,
+                ..Conversion::default()
+            }
+        ),
         Err(expected.clone())
     );
     assert_eq!(line.section(alpha), Err(expected.clone()));
-    let spline = DualBSpline::try_new(
+    let spline = DualBSpline::new(
         KnotVector::clamped_uniform(1, 3).unwrap(),
         vec![
             DVec4::X,
@@ -47,7 +54,7 @@ fn degree_limits() {
     // The other end: the net of degree 2m − 2 and the regression curve of
     // degree 3m − 6 must fit MAX_DEGREE.
     let high = |m: usize| {
-        DualBezier::try_new(
+        DualBezier::new(
             (0..=m)
                 .map(|i| {
                     let a = i as f64 / m as f64;
@@ -101,12 +108,12 @@ fn degree_limits() {
     ));
     // Three planes of one pencil (through the z-axis): no point of
     // regression, and the classification says so.
-    let pencil =
-        DualBezier::try_new(vec![DVec4::X, DVec4::Y, DVec4::new(1.0, 1.0, 0.0, 0.0)]).unwrap();
+    let pencil = DualBezier::new(vec![DVec4::X, DVec4::Y, DVec4::new(1.0, 1.0, 0.0, 0.0)]).unwrap();
     assert_eq!(
         pencil.regression_point(0.5),
         Err(Error::Degenerate {
-            what: "point of regression",
+            what: Undefined::RegressionPoint,
+            u: None,
             t: 0.5
         })
     );
@@ -159,11 +166,17 @@ fn reference_plane_containing_a_generator() {
     // Root of the weight, refined to a few ulps.
     let near = |t: f64| (t - 0.5).abs() <= 1e-12;
     match u.to_tensor_product(alpha, beta) {
-        Err(Error::ReferenceContainsGenerator { t, plane: 0 }) if near(t) => {}
+        Err(Error::ReferenceContainsGenerator {
+            t,
+            plane: ReferencePlane::Alpha,
+        }) if near(t) => {}
         other => panic!("expected a base point of α at 1/2, got {other:?}"),
     }
     match u.to_tensor_product(beta, alpha) {
-        Err(Error::ReferenceContainsGenerator { t, plane: 1 }) if near(t) => {}
+        Err(Error::ReferenceContainsGenerator {
+            t,
+            plane: ReferencePlane::Beta,
+        }) if near(t) => {}
         other => panic!("expected a base point of β at 1/2, got {other:?}"),
     }
     // The same for the curve written as a dual B-spline, with 1/2 inside a
@@ -171,7 +184,10 @@ fn reference_plane_containing_a_generator() {
     for knots in [vec![0.3], vec![0.5], vec![0.25, 0.5, 0.5]] {
         let s = DualBSpline::from_bezier(&u).refine(&knots).unwrap();
         match s.to_tensor_product(alpha, beta) {
-            Err(Error::ReferenceContainsGenerator { t, plane: 0 }) if near(t) => {}
+            Err(Error::ReferenceContainsGenerator {
+                t,
+                plane: ReferencePlane::Alpha,
+            }) if near(t) => {}
             other => panic!("knots {knots:?}: got {other:?}"),
         }
     }
@@ -181,18 +197,30 @@ fn reference_plane_containing_a_generator() {
     assert!(first.coincides(Plane::ZX));
     assert_eq!(
         u.to_tensor_product(first, beta),
-        Err(Error::ReferenceContainsGenerator { t: 0.0, plane: 0 })
+        Err(Error::ReferenceContainsGenerator {
+            t: 0.0,
+            plane: ReferencePlane::Alpha
+        })
     );
     // The last one (t = 1: the tangent at (1, 1, 1) along (1, 2, 3)) and
     // (0, −1, 0): the plane 2x − y = 1, parallel to c′(t) only at t = 1.
     let last = plane_through_generator(&u, 1.0, pt(0.0, -1.0, 0.0));
     assert!(last.coincides(pl(2.0, -1.0, 0.0, -1.0)));
     match u.to_tensor_product(beta, last) {
-        Err(Error::ReferenceContainsGenerator { t, plane: 1 }) if (t - 1.0).abs() <= 1e-12 => {}
+        Err(Error::ReferenceContainsGenerator {
+            t,
+            plane: ReferencePlane::Beta,
+        }) if (t - 1.0).abs() <= 1e-12 => {}
         other => panic!("expected a base point of β at 1, got {other:?}"),
     }
-    // The section through the first generator has a zero Bézier point.
-    assert_eq!(u.section(first), Err(Error::ZeroVector { index: 0 }));
+    // The section through the first generator: named, not a zero Bézier point.
+    assert_eq!(
+        u.section(first),
+        Err(Error::ReferenceContainsGenerator {
+            t: 0.0,
+            plane: ReferencePlane::Section
+        })
+    );
 }
 
 #[test]
@@ -224,18 +252,34 @@ fn section_through_infinity() {
     let beta = pl(1.0, 0.0, 0.0, -2.0);
     let near = |t: f64| (t - 0.5).abs() <= 1e-12;
     match u.to_tensor_product(alpha, beta) {
-        Err(Error::PatchAtInfinity { t, plane: 0 }) if near(t) => {}
+        Err(Error::PatchAtInfinity {
+            t,
+            plane: ReferencePlane::Alpha,
+        }) if near(t) => {}
         other => panic!("expected α's section at infinity at 1/2, got {other:?}"),
     }
-    match u.to_tensor_product_with_ratio(beta, alpha, 3.0) {
-        Err(Error::PatchAtInfinity { t, plane: 1 }) if near(t) => {}
+    match u.to_tensor_product_with(
+        beta,
+        alpha,
+        &Conversion {
+            ratio: 3.0,
+            ..Conversion::default()
+        },
+    ) {
+        Err(Error::PatchAtInfinity {
+            t,
+            plane: ReferencePlane::Beta,
+        }) if near(t) => {}
         other => panic!("expected β's section at infinity at 1/2, got {other:?}"),
     }
     // As a dual B-spline, with 1/2 inside a span and with 1/2 a knot.
     for knots in [vec![0.2, 0.7], vec![0.5], vec![0.5, 0.5]] {
         let s = DualBSpline::from_bezier(&u).refine(&knots).unwrap();
         match s.to_tensor_product(alpha, beta) {
-            Err(Error::PatchAtInfinity { t, plane: 0 }) if near(t) => {}
+            Err(Error::PatchAtInfinity {
+                t,
+                plane: ReferencePlane::Alpha,
+            }) if near(t) => {}
             other => panic!("B-spline with knots {knots:?}: got {other:?}"),
         }
     }
@@ -244,7 +288,10 @@ fn section_through_infinity() {
     // zero without changing sign — the weight of the row has a double root.
     let touching = pl(0.75, -1.5, 1.0, 5.0);
     match u.to_tensor_product(touching, beta) {
-        Err(Error::PatchAtInfinity { t, plane: 0 }) if (t - 0.5).abs() <= 1e-7 => {}
+        Err(Error::PatchAtInfinity {
+            t,
+            plane: ReferencePlane::Alpha,
+        }) if (t - 0.5).abs() <= 1e-7 => {}
         other => panic!("expected a double root at infinity at 1/2, got {other:?}"),
     }
     // The section itself exists (a curve through infinity).
@@ -259,7 +306,10 @@ fn reference_plane_parallel_to_all_generators() {
     let u = cylinder(2.0);
     assert_eq!(
         u.to_tensor_product(Plane::YZ, pl(0.0, 0.0, 1.0, -1.0)),
-        Err(Error::PatchAtInfinity { t: 0.0, plane: 0 })
+        Err(Error::PatchAtInfinity {
+            t: 0.0,
+            plane: ReferencePlane::Alpha
+        })
     );
     // A plane through a cone's vertex: the row is the vertex itself, a
     // valid (degenerate) boundary — the patch runs from the apex.
@@ -271,10 +321,7 @@ fn reference_plane_parallel_to_all_generators() {
         assert!(s.point(t, 0.0).unwrap().length() <= 1e-15);
         let p = s.point(t, 0.7).unwrap();
         assert!((p.x * p.x + p.y * p.y - p.z * p.z).abs() <= 1e-14);
-        assert!(matches!(
-            s.normal(t, 0.0),
-            Err(Error::SurfaceDegenerate { .. })
-        ));
+        assert!(matches!(s.normal(t, 0.0), Err(Error::Degenerate { .. })));
     }
 }
 
@@ -283,7 +330,10 @@ fn plane_at_infinity_as_reference() {
     // Every generator meets the plane at infinity at infinity.
     assert_eq!(
         osculating_planes().to_tensor_product(Plane::AT_INFINITY, Plane::XY),
-        Err(Error::PatchAtInfinity { t: 0.0, plane: 0 })
+        Err(Error::PatchAtInfinity {
+            t: 0.0,
+            plane: ReferencePlane::Alpha
+        })
     );
 }
 
@@ -298,7 +348,7 @@ fn regression_curve_with_a_zero_bezier_point() {
     // of the line of regression at t = 0). The points of regression are all
     // defined, but the curve type cannot hold a zero control vector: with
     // exact data `line_of_regression` reports it (documented) …
-    let exact = DualBezier::try_new(vec![
+    let exact = DualBezier::new(vec![
         DVec4::X,
         DVec4::Y,
         DVec4::new(0.0, 0.0, 1.0, -1.0),
@@ -307,13 +357,15 @@ fn regression_curve_with_a_zero_bezier_point() {
     .unwrap();
     assert_eq!(
         exact.line_of_regression(),
-        Err(Error::ZeroVector { index: 1 })
+        Err(Error::ZeroVector {
+            at: Index::Element(1)
+        })
     );
     // … while with rounded data R₁ is rounding noise, accepted as a
     // control vector; the curve is then still the line of regression.
     let b0 = DVec4::new(1.0, 0.0, 0.2, -1.0);
     let b1 = DVec4::new(0.3, 1.0, 0.0, -1.0);
-    let u = DualBezier::try_new(vec![
+    let u = DualBezier::new(vec![
         b0,
         b1,
         DVec4::new(-1.0, 0.1, 0.4, -1.0),
@@ -321,7 +373,12 @@ fn regression_curve_with_a_zero_bezier_point() {
     ])
     .unwrap();
     match u.line_of_regression() {
-        Err(e) => assert_eq!(e, Error::ZeroVector { index: 1 }),
+        Err(e) => assert_eq!(
+            e,
+            Error::ZeroVector {
+                at: Index::Element(1)
+            }
+        ),
         Ok(r) => {
             assert!(r.control_vectors()[1].length() <= 1e-15 * r.scale());
             for t in [0.0, 0.2, 0.5, 0.9, 1.0] {
@@ -350,7 +407,7 @@ fn generator_jump_and_splitting() {
         (2, vec![0., 0., 0., 0.5, 0.5, 1., 1., 1.]),
         (3, vec![0., 0., 0., 0., 0.4, 0.4, 0.4, 1., 1., 1., 1.]),
     ] {
-        let kv = KnotVector::try_new(knots, m).unwrap();
+        let kv = KnotVector::new(m, knots).unwrap();
         let n = kv.control_count();
         let mut control = planes.clone();
         control.extend([
@@ -358,7 +415,7 @@ fn generator_jump_and_splitting() {
             DVec4::new(0.1, 0.9, 0.5, -1.1),
         ]);
         control.truncate(n);
-        let u = DualBSpline::try_new(kv, control).unwrap();
+        let u = DualBSpline::new(kv, control).unwrap();
         let knot = if m == 2 { 0.5 } else { 0.4 };
         assert_eq!(
             u.to_tensor_product(alpha, beta),
@@ -398,8 +455,8 @@ fn generator_jump_and_splitting() {
     }
     // An unclamped curve: degree 2, knot 3 of multiplicity 2 inside the
     // domain [2, 4].
-    let kv = KnotVector::try_new(vec![0., 1., 2., 3., 3., 4., 5., 6.], 2).unwrap();
-    let u = DualBSpline::try_new(kv, planes.clone()).unwrap();
+    let kv = KnotVector::new(2, vec![0., 1., 2., 3., 3., 4., 5., 6.]).unwrap();
+    let u = DualBSpline::new(kv, planes.clone()).unwrap();
     assert_eq!(u.domain(), (2.0, 4.0));
     assert_eq!(
         u.to_tensor_product(alpha, beta),
@@ -416,7 +473,7 @@ fn generator_jump_and_splitting() {
         assert!(incidence(u.eval_homogeneous(t).unwrap(), x) <= 1e-13);
     }
     // Without such knots the curve comes back whole.
-    let whole = DualBSpline::try_new(KnotVector::clamped_uniform(2, 5).unwrap(), planes).unwrap();
+    let whole = DualBSpline::new(KnotVector::clamped_uniform(2, 5).unwrap(), planes).unwrap();
     assert_eq!(
         whole.split_at_generator_jumps().unwrap(),
         vec![whole.clone()]
@@ -427,8 +484,8 @@ fn generator_jump_and_splitting() {
 #[test]
 fn line_of_regression_needs_simple_enough_knots() {
     // A knot of multiplicity m − 1: the point of regression jumps there.
-    let kv = KnotVector::try_new(vec![0., 0., 0., 0., 0.5, 0.5, 1., 1., 1., 1.], 3).unwrap();
-    let u = DualBSpline::try_new(
+    let kv = KnotVector::new(3, vec![0., 0., 0., 0., 0.5, 0.5, 1., 1., 1., 1.]).unwrap();
+    let u = DualBSpline::new(
         kv,
         vec![
             DVec4::new(1.0, 0.0, 0.2, -1.0),
@@ -463,15 +520,39 @@ fn bad_ratios() {
     for ratio in [0.0, -1.0, -0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let ok = |r: Result<RationalSurface, Error>| matches!(r, Err(Error::InvalidArgument { value, .. }) if value.to_bits() == ratio.to_bits());
         assert!(
-            ok(u.to_tensor_product_with_ratio(alpha, beta, ratio)),
+            ok(u.to_tensor_product_with(
+                alpha,
+                beta,
+                &Conversion {
+                    ratio,
+                    ..Conversion::default()
+                }
+            )),
             "Bézier, ratio {ratio}"
         );
         assert!(
-            ok(s.to_tensor_product_with_ratio(alpha, beta, ratio)),
+            ok(s.to_tensor_product_with(
+                alpha,
+                beta,
+                &Conversion {
+                    ratio,
+                    ..Conversion::default()
+                }
+            )),
             "B-spline, ratio {ratio}"
         );
     }
-    assert!(u.to_tensor_product_with_ratio(alpha, beta, 1e-3).is_ok());
+    assert!(
+        u.to_tensor_product_with(
+            alpha,
+            beta,
+            &Conversion {
+                ratio: 1e-3,
+                ..Conversion::default()
+            }
+        )
+        .is_ok()
+    );
 }
 
 #[test]
@@ -542,7 +623,7 @@ fn default_frames_errors() {
         Err(Error::DegenerateElement { index: 2, .. })
     ));
     assert!(matches!(
-        default_frame_planes(&planes, &FrameChoice::Signs(vec![true; 2])),
+        default_frame_planes(&planes, &FrameChoice::PerLeg(vec![Bisector::Sum; 2])),
         Err(Error::Count {
             expected: 3,
             found: 2,
@@ -551,7 +632,7 @@ fn default_frames_errors() {
     ));
     assert!(matches!(
         default_frame_planes(&planes[..1], &FrameChoice::Sum),
-        Err(Error::Count { .. })
+        Err(Error::TooFew { min: 2, .. })
     ));
     // The inside point on a control plane.
     assert!(matches!(
@@ -601,13 +682,14 @@ fn products_of_extreme_control_vectors() {
         Plane::from_equation(1.0, 0.0, 0.0, 1.0).unwrap(),
         Plane::from_equation(1.0, 0.0, 0.0, -2.0).unwrap(),
     );
+    // Between x = −1 and x = 2: both sheets, the cuspidal edge included.
     let patch = osculating_planes_scaled(1.0)
-        .to_tensor_product(alpha, beta)
+        .convert(alpha, beta, 1.0)
         .unwrap();
     for scale in [1e110, 1e155, 1e-120, 1e-160, 1e-170] {
         let u = osculating_planes_scaled(scale);
         let r = u.line_of_regression().unwrap();
-        let s = u.to_tensor_product(alpha, beta).unwrap();
+        let s = u.convert(alpha, beta, 1.0).unwrap();
         for t in [0.1, 0.5, 0.9] {
             let (a, b) = (r.point(t).unwrap(), reference.point(t).unwrap());
             assert!((a - b).length() < 1e-14, "scale {scale}: {a} vs {b}");

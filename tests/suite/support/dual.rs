@@ -5,7 +5,7 @@
 use std::ops::RangeInclusive;
 
 use developable::{
-    DualBSpline, DualBezier, Error, Line, Plane, PlaneCurve, Projectivity, RationalCurve,
+    Conversion, DualBSpline, DualBezier, Error, Plane, PlaneCurve, Projectivity, RationalCurve,
     RationalSurface, projective_distance,
 };
 use glam::{DVec3, DVec4};
@@ -113,49 +113,47 @@ pub fn dual_bspline(
 // Conversion on both curve types
 // ---------------------------------------------------------------------------
 
-/// The operations the properties need, on dual Bézier and B-spline curves.
-pub trait Developable: PlaneCurve + Clone + std::fmt::Debug {
-    /// `to_tensor_product_with_ratio`.
-    fn convert(&self, alpha: Plane, beta: Plane, ratio: f64) -> Result<RationalSurface, Error>;
+/// The operations the properties need, on dual Bézier and B-spline curves:
+/// what `PlaneCurve` offers for both, written once, and the two
+/// constructions that differ by type.
+pub trait Developable: PlaneCurve + std::fmt::Debug {
+    /// `to_tensor_product_with` with the ratio λ, a patch with a cuspidal
+    /// edge included (the properties check the formula, which holds there
+    /// too; `cuspidal_intervals` has its own properties).
+    fn convert(&self, alpha: Plane, beta: Plane, ratio: f64) -> Result<RationalSurface, Error> {
+        let options = Conversion {
+            ratio,
+            allow_cuspidal_edge: true,
+        };
+        self.to_tensor_product_with(alpha, beta, &options)
+    }
     /// The homogeneous values of `section(γ)` at the parameters.
-    fn section_values(&self, gamma: Plane, ts: &[f64]) -> Result<Vec<DVec4>, Error>;
+    fn section_values(&self, gamma: Plane, ts: &[f64]) -> Result<Vec<DVec4>, Error> {
+        let c = self.section(gamma)?;
+        ts.iter().map(|&t| c.eval_homogeneous(t)).collect()
+    }
+    /// `section_lines(γ)`: the traces of the control and frame planes.
+    fn lines(&self, gamma: Plane) -> Result<developable::SectionLines, Error> {
+        self.section_lines(gamma)
+    }
     /// The image under a projective map: control vectors M⁻ᵀ·Dᵢ exactly.
     fn mapped(&self, map: &Projectivity) -> Self;
     /// The control vectors of the library's `transformed(map)`.
     fn transformed_by_library(&self, map: &Projectivity) -> Result<Vec<DVec4>, Error>;
-    /// `section_lines(γ)`: the traces of the control and frame planes.
-    fn lines(&self, gamma: Plane) -> Result<(Vec<Line>, Vec<Line>), Error>;
 }
 
 impl Developable for DualBezier {
-    fn convert(&self, alpha: Plane, beta: Plane, ratio: f64) -> Result<RationalSurface, Error> {
-        self.to_tensor_product_with_ratio(alpha, beta, ratio)
-    }
-    fn section_values(&self, gamma: Plane, ts: &[f64]) -> Result<Vec<DVec4>, Error> {
-        let c = self.section(gamma)?;
-        ts.iter().map(|&t| c.eval_homogeneous(t)).collect()
-    }
     fn mapped(&self, map: &Projectivity) -> Self {
-        DualBezier::try_new(mapped_planes(self.control_vectors(), map)).expect("invertible map")
+        DualBezier::new(mapped_planes(self.control_vectors(), map)).expect("invertible map")
     }
     fn transformed_by_library(&self, map: &Projectivity) -> Result<Vec<DVec4>, Error> {
         Ok(self.transformed(map)?.control_vectors().to_vec())
     }
-    fn lines(&self, gamma: Plane) -> Result<(Vec<Line>, Vec<Line>), Error> {
-        self.section_lines(gamma)
-    }
 }
 
 impl Developable for DualBSpline {
-    fn convert(&self, alpha: Plane, beta: Plane, ratio: f64) -> Result<RationalSurface, Error> {
-        self.to_tensor_product_with_ratio(alpha, beta, ratio)
-    }
-    fn section_values(&self, gamma: Plane, ts: &[f64]) -> Result<Vec<DVec4>, Error> {
-        let c = self.section(gamma)?;
-        ts.iter().map(|&t| c.eval_homogeneous(t)).collect()
-    }
     fn mapped(&self, map: &Projectivity) -> Self {
-        DualBSpline::try_new(
+        DualBSpline::new(
             self.knots().clone(),
             mapped_planes(self.control_vectors(), map),
         )
@@ -163,9 +161,6 @@ impl Developable for DualBSpline {
     }
     fn transformed_by_library(&self, map: &Projectivity) -> Result<Vec<DVec4>, Error> {
         Ok(self.transformed(map)?.control_vectors().to_vec())
-    }
-    fn lines(&self, gamma: Plane) -> Result<(Vec<Line>, Vec<Line>), Error> {
-        self.section_lines(gamma)
     }
 }
 
@@ -253,10 +248,7 @@ pub fn generator_directions<C: RationalCurve + ?Sized>(c: &C) -> Option<Vec<DVec
 /// the origin. `None` when the generators have no such common transversal
 /// direction (they turn by about a half-turn or more) or one lies at
 /// infinity.
-pub fn reference_planes<C: PlaneCurve + ?Sized>(
-    c: &C,
-    seeds: &ReferenceSeeds,
-) -> Option<(Plane, Plane)> {
+pub fn reference_planes<C: PlaneCurve>(c: &C, seeds: &ReferenceSeeds) -> Option<(Plane, Plane)> {
     let dirs = generator_directions(c)?;
     let mean: DVec3 = dirs.iter().copied().sum();
     let n0 = mean.try_normalize()?;

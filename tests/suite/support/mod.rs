@@ -68,12 +68,12 @@ pub fn fail(what: impl std::fmt::Display) -> TestCaseError {
 
 /// A plane from a vector known to be valid.
 pub fn plane(v: DVec4) -> Plane {
-    Plane::try_from_homogeneous(v).expect("valid plane vector")
+    Plane::from_homogeneous(v).expect("valid plane vector")
 }
 
 /// A point from a vector known to be valid.
 pub fn point(v: DVec4) -> Point {
-    Point::try_from_homogeneous(v).expect("valid point vector")
+    Point::from_homogeneous(v).expect("valid point vector")
 }
 
 // ---------------------------------------------------------------------------

@@ -77,7 +77,7 @@ pub fn osculating_planes() -> DualBezier {
 /// [`osculating_planes`] with every control vector multiplied by `scale`
 /// (the same curve of planes, stored at an extreme size).
 pub fn osculating_planes_scaled(scale: f64) -> DualBezier {
-    DualBezier::try_new(OSCULATING_PLANES.map(|v| v * scale).to_vec()).unwrap()
+    DualBezier::new(OSCULATING_PLANES.map(|v| v * scale).to_vec()).unwrap()
 }
 
 // ---------------------------------------------------------------------------
@@ -139,7 +139,7 @@ pub fn cylinder(r: f64) -> DualBezier {
 /// A dual cubic of four general planes (no two parallel, no three through a
 /// line).
 pub fn general_cubic() -> DualBezier {
-    DualBezier::try_new(vec![
+    DualBezier::new(vec![
         DVec4::new(1.0, 0.0, 0.2, -1.0),
         DVec4::new(0.3, 1.0, 0.0, -1.0),
         DVec4::new(-1.0, 0.1, 0.4, -1.0),
@@ -182,7 +182,7 @@ pub const SCALES: [f64; 4] = [1e-200, 1e-160, 1e160, 1e200];
 
 /// A rational cubic of either kind (as points: finite, positive weights).
 pub fn sample_bezier<E: Element>() -> RationalBezier<E> {
-    RationalBezier::try_new(vec![
+    RationalBezier::new(vec![
         DVec4::new(0.0, 0.0, 0.0, 1.0),
         DVec4::new(2.0, 0.5, 0.0, 2.0),
         DVec4::new(1.0, 2.0, 0.5, 0.5),
@@ -194,8 +194,8 @@ pub fn sample_bezier<E: Element>() -> RationalBezier<E> {
 /// A rational quadratic B-spline of either kind with a double interior
 /// knot.
 pub fn sample_bspline<E: Element>() -> RationalBSpline<E> {
-    let kv = KnotVector::try_new(vec![0., 0., 0., 1., 2., 2., 3., 3., 3.], 2).unwrap();
-    RationalBSpline::try_new(
+    let kv = KnotVector::new(2, vec![0., 0., 0., 1., 2., 2., 3., 3., 3.]).unwrap();
+    RationalBSpline::new(
         kv,
         vec![
             DVec4::new(0.0, 0.0, 0.0, 1.0),

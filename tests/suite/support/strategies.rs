@@ -50,7 +50,7 @@ pub fn weighted_point() -> impl Strategy<Value = DVec4> {
 
 /// A random element (point or plane) of the given kind.
 pub fn element<E: Element>() -> impl Strategy<Value = E> {
-    homogeneous().prop_map(|v| E::try_from_vector(v).expect("valid vector"))
+    homogeneous().prop_map(|v| E::from_vector(v).expect("valid vector"))
 }
 
 /// A random point (any weight, possibly at infinity).
@@ -88,7 +88,7 @@ pub fn projectivity() -> impl Strategy<Value = Projectivity> {
     prop::array::uniform16(-1.0f64..1.0)
         .prop_map(|a| DMat4::from_cols_array(&a))
         .prop_filter("ill-conditioned matrix", |m| hadamard_ratio(m) >= 0.1)
-        .prop_map(|m| Projectivity::try_new(m).expect("well-conditioned matrix"))
+        .prop_map(|m| Projectivity::new(m).expect("well-conditioned matrix"))
 }
 
 /// A random affine map x ↦ A·x + b (last row (0, 0, 0, 1)), A with entries
@@ -115,7 +115,7 @@ pub fn affinity() -> impl Strategy<Value = Projectivity> {
             let scale: f64 = cols.iter().map(|c| c.length()).product();
             m.determinant().abs() >= 0.2 * scale
         })
-        .prop_map(|m| Projectivity::try_new(m).expect("well-conditioned matrix"))
+        .prop_map(|m| Projectivity::new(m).expect("well-conditioned matrix"))
 }
 
 /// The Frobenius norm of the matrix by which a projectivity acts on vectors
@@ -173,7 +173,7 @@ fn end_groups(m: usize, end: End, breaks: &[bool]) -> Vec<usize> {
 }
 
 /// A random valid knot vector of degree m, built so that it satisfies the
-/// invariants of [`KnotVector::try_new`] by construction (the unwrap is a
+/// invariants of [`KnotVector::new`] by construction (the unwrap is a
 /// test of the validator): the m + 1 knots up to `u_m` and the m + 1 knots
 /// from `u_{n+1}` on form the two ends (`left`, `right`), so the end spans
 /// `[u_m, u_{m+1}]` and `[u_n, u_{n+1}]` are never empty; `interior` knot
@@ -207,7 +207,7 @@ fn knot_vector_with(
                 knots.extend(std::iter::repeat_n(x, mult));
                 x += gaps[g];
             }
-            KnotVector::try_new(knots.clone(), m)
+            KnotVector::new(m, knots.clone())
                 .unwrap_or_else(|e| panic!("valid knot vector {knots:?} rejected: {e}"))
         })
 }
@@ -283,7 +283,7 @@ pub fn bezier_with<E: Element, S: Strategy<Value = DVec4> + 'static>(
 ) -> impl Strategy<Value = RationalBezier<E>> {
     degrees
         .prop_flat_map(move |m| vec(vector(), m + 1))
-        .prop_map(|c| RationalBezier::<E>::try_new(c).expect("valid control vectors"))
+        .prop_map(|c| RationalBezier::<E>::new(c).expect("valid control vectors"))
 }
 
 /// A random rational Bézier curve of kind E, degree 1–5, arbitrary
@@ -304,7 +304,7 @@ pub fn bspline_with<E: Element, S: Strategy<Value = DVec4> + 'static>(
             let n = kv.control_count();
             (Just(kv), vec(vector(), n))
         })
-        .prop_map(|(kv, c)| RationalBSpline::<E>::try_new(kv, c).expect("valid control vectors"))
+        .prop_map(|(kv, c)| RationalBSpline::<E>::new(kv, c).expect("valid control vectors"))
 }
 
 /// A rational B-spline curve of kind E over knot vectors from `knots`
@@ -318,7 +318,7 @@ pub fn bspline_over<E: Element, K: Strategy<Value = KnotVector> + 'static>(
             let n = kv.control_count();
             (Just(kv), vec(homogeneous(), n))
         })
-        .prop_map(|(kv, c)| RationalBSpline::<E>::try_new(kv, c).expect("valid control vectors"))
+        .prop_map(|(kv, c)| RationalBSpline::<E>::new(kv, c).expect("valid control vectors"))
 }
 
 /// A random rational B-spline curve of kind E, degree 1–5, clamped or
