@@ -341,14 +341,14 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// use developable::prelude::*;
     /// use glam::DVec4;
     /// // The tangent surface of the twisted cubic (t, t², t³), t ∈ [0, 1]:
-    /// // between z = −1 and z = 2 its line of regression (z = t³) is inside the patch.
+    /// // between x = −1 and x = 2 its line of regression (x = t) is inside the patch,
+    /// // between x = 1.2 and x = 2 it is not (one smooth sheet).
     /// let u = DualBezier::new(vec![DVec4::new(0.0, 0.0, -1.0, 0.0), DVec4::new(0.0, 1.0, -1.0, 0.0),
     ///     DVec4::new(-1.0, 2.0, -1.0, 0.0), DVec4::new(-3.0, 3.0, -1.0, 1.0)]).unwrap();
-    /// let (low, high) = (Plane::from_equation(0.0, 0.0, 1.0, 1.0).unwrap(),
-    ///     Plane::from_equation(0.0, 0.0, 1.0, -2.0).unwrap());
-    /// let cusp = u.cuspidal_intervals(low, high).unwrap();
-    /// assert_eq!(cusp.len(), 1);
-    /// assert!(matches!(u.to_tensor_product(low, high), Err(Error::CuspidalEdge { .. })));
+    /// let x = |c: f64| Plane::from_equation(1.0, 0.0, 0.0, -c).unwrap();
+    /// assert_eq!(u.cuspidal_intervals(x(-1.0), x(2.0)).unwrap(), [(0.0, 1.0)]);
+    /// assert!(matches!(u.to_tensor_product(x(-1.0), x(2.0)), Err(Error::CuspidalEdge { .. })));
+    /// assert!(u.cuspidal_intervals(x(1.2), x(2.0)).unwrap().is_empty());
     /// ```
     fn cuspidal_intervals(&self, alpha: Plane, beta: Plane) -> Result<Vec<(f64, f64)>, Error> {
         super::conversion::cuspidal_intervals(self, alpha, beta)
