@@ -7,6 +7,12 @@ use super::MAX_DEGREE;
 /// The shortest non-empty span allowed, relative to the knot range.
 const MIN_SPAN: f64 = 1e-12;
 
+/// The shortest non-empty span allowed in absolute terms: the smallest
+/// normal f64 over the machine epsilon (≈ 1.0e-292), so that a span and its
+/// differences with a parameter are normal numbers with full precision and
+/// the reciprocals in the basis recursion stay finite.
+const MIN_ABSOLUTE_SPAN: f64 = f64::MIN_POSITIVE / f64::EPSILON;
+
 /// A validated knot vector u₀ ≤ u₁ ≤ … ≤ `u_{n+m+1}` of a B-spline of degree m
 /// with n + 1 control elements ([notes](crate::math) §2; Piegl & Tiller, ch. 2).
 ///
@@ -18,9 +24,9 @@ const MIN_SPAN: f64 = 1e-12;
 /// non-decreasing, 1 ≤ m ≤ [`MAX_DEGREE`](crate::MAX_DEGREE), at least
 /// 2m + 2 knots; the first and last knot values occur at most m + 1 times,
 /// every other value at most m times (so that the curve is continuous);
-/// a non-empty span is at least 1e-12 times the whole knot range long
-/// (shorter spans have no usable parameter resolution and would make the
-/// basis functions overflow);
+/// a non-empty span is at least 1e-12 times the whole knot range long and at
+/// least f64::MIN_POSITIVE/f64::EPSILON ≈ 1.0e-292 (shorter spans have no
+/// usable parameter resolution and would make the basis functions overflow);
 /// the first and last spans of the domain, `[u_m, u_{m+1}]` and
 /// `[u_n, u_{n+1}]`, are non-empty (otherwise a control element would have
 /// no influence on the curve). Clamped (ends of multiplicity m + 1) and
@@ -130,16 +136,14 @@ impl KnotVector {
             i = j;
         }
         // Spans shorter than τ·(u_last − u_first), τ = 1e-12, carry no usable
-        // parameter resolution and make the basis functions overflow.
+        // parameter resolution and make the basis functions overflow; spans
+        // below MIN_ABSOLUTE_SPAN are subnormal or nearly so.
         let range = last - first;
+        let min = (MIN_SPAN * range).max(MIN_ABSOLUTE_SPAN);
         for index in 1..knots.len() {
             let length = knots[index] - knots[index - 1];
-            if length > 0.0 && !(length >= MIN_SPAN * range) {
-                return Err(Error::KnotSpanTooShort {
-                    index,
-                    length,
-                    min: MIN_SPAN * range,
-                });
+            if length > 0.0 && !(length >= min) {
+                return Err(Error::KnotSpanTooShort { index, length, min });
             }
         }
         let n = knots.len() - degree - 2;
@@ -407,6 +411,7 @@ impl KnotVector {
             }
             out[j] = saved;
         }
+        check_basis_values(&out[..=m], t)?;
         Ok(k)
     }
 
@@ -504,6 +509,7 @@ impl KnotVector {
             }
             factor *= (m - kk) as f64;
         }
+        check_basis_values(&out[..needed], t)?;
         Ok(k)
     }
 
@@ -606,6 +612,20 @@ impl KnotVector {
     }
 }
 
+/// Errors (never ∞ or NaN as a value) when a basis value or derivative
+/// overflows: high derivatives over short spans grow like m!/hᵏ.
+fn check_basis_values(values: &[f64], t: f64) -> Result<(), Error> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::Degenerate {
+            what: crate::Undefined::FiniteDerivative,
+            t,
+            u: None,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -696,5 +716,31 @@ mod tests {
                 assert!((single - nj).abs() < 1e-14, "t={t} j={j}");
             }
         }
+    }
+
+    /// Regression (issue 10, item 1): spans tiny in absolute terms are
+    /// rejected, and overflowing basis derivatives are errors.
+    #[test]
+    fn absolutely_tiny_spans_and_overflowing_derivatives() {
+        assert!(matches!(
+            KnotVector::new(1, vec![0., 0., 5e-324, 5e-324]),
+            Err(Error::KnotSpanTooShort { .. })
+        ));
+        assert!(matches!(
+            KnotVector::new(
+                1,
+                vec![-2.9380188003615206e-307, -2.1676366441672e-310, 0.0, 0.0]
+            ),
+            Err(Error::KnotSpanTooShort { .. })
+        ));
+        let k = KnotVector::new(2, vec![0., 0., 0., 1e-160, 1e-160, 1e-160]).unwrap();
+        let mut out = [0.0; 9];
+        assert!(matches!(
+            k.basis_derivatives(0.5e-160, 2, &mut out),
+            Err(Error::Degenerate { .. })
+        ));
+        let mut b = [0.0; 3];
+        assert_eq!(k.basis(0.5e-160, &mut b).unwrap(), 2);
+        assert!((b.iter().sum::<f64>() - 1.0).abs() < 1e-15);
     }
 }
