@@ -50,14 +50,12 @@ pub enum Error {
         /// The count that was given.
         found: usize,
     },
-    /// More items than the crate accepts (a resource limit).
-    TooMany {
-        /// What is counted.
+    /// Memory for the requested number of items could not be reserved.
+    AllocationFailed {
+        /// What was to be stored.
         what: Counted,
-        /// The largest count allowed.
-        max: usize,
-        /// The count that was asked for.
-        found: usize,
+        /// How many.
+        count: usize,
     },
     /// The degree is outside the supported range.
     Degree {
@@ -284,8 +282,8 @@ pub enum Index {
     },
 }
 
-/// What [`Error::Count`], [`Error::TooFew`], [`Error::TooMany`] and
-/// [`Error::IndexOutOfRange`] count.
+/// What [`Error::Count`], [`Error::TooFew`], [`Error::AllocationFailed`]
+/// and [`Error::IndexOutOfRange`] count.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Counted {
@@ -541,8 +539,8 @@ impl fmt::Display for Error {
             Error::TooFew { what, min, found } => {
                 write!(f, "expected at least {min} {what}, found {found}")
             }
-            Error::TooMany { what, max, found } => {
-                write!(f, "{found} {what} asked for, at most {max} allowed")
+            Error::AllocationFailed { what, count } => {
+                write!(f, "cannot allocate {count} {what}")
             }
             Error::Degree { min, max, found } => {
                 write!(

@@ -188,10 +188,9 @@ impl KnotVector {
         let spans = count - degree;
         let mut knots = Vec::new();
         if knots.try_reserve(count.saturating_add(degree + 1)).is_err() {
-            return Err(Error::TooMany {
-                what: crate::Counted::ControlElements,
-                max: usize::MAX / 2,
-                found: count,
+            return Err(Error::AllocationFailed {
+                what: crate::Counted::Knots,
+                count: count.saturating_add(degree + 1),
             });
         }
         knots.extend(std::iter::repeat_n(0.0, degree + 1));
