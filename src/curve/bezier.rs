@@ -107,7 +107,14 @@ impl<E: Element> RationalBezier<E> {
     ///     Error::ZeroVector { at: Index::Element(1) });
     /// ```
     pub fn new(control: Vec<DVec4>) -> Result<Self, Error> {
-        if control.len() < 2 || control.len() > MAX_DEGREE + 1 {
+        if control.len() < 2 {
+            return Err(Error::TooFew {
+                what: crate::Counted::ControlElements,
+                min: 2,
+                found: control.len(),
+            });
+        }
+        if control.len() > MAX_DEGREE + 1 {
             return Err(Error::Degree {
                 min: 1,
                 max: MAX_DEGREE,

@@ -124,7 +124,7 @@ impl RationalSurface {
     /// sections with α and β). For degrees (1, p), p > 1 (generators along
     /// t): the same figure of [`RationalSurface::transposed`], i.e. of
     /// consecutive rows i, i + 1. A (1, 1) surface is checked along u.
-    /// Errors ([`Error::Degree`], `found` = min(p, q)) for a surface of
+    /// Errors ([`Error::NotRuled`] with the degrees) for a surface of
     /// degree 1 in neither parameter. See also
     /// [`RationalSurface::is_developable`].
     ///
@@ -147,11 +147,7 @@ impl RationalSurface {
             if p == 1 {
                 return self.transposed().developability_defect();
             }
-            return Err(Error::Degree {
-                min: 1,
-                max: 1,
-                found: p.min(q),
-            });
+            return Err(Error::NotRuled { degrees: (p, q) });
         }
         let mut worst = 0.0_f64;
         for j in 1..self.knots_u.control_count() {
@@ -299,7 +295,7 @@ mod tests {
         );
         assert!(matches!(
             fixtures::sphere_octant(1.0).developability_defect(),
-            Err(Error::Degree { found: 2, .. })
+            Err(Error::NotRuled { degrees: (2, 2) })
         ));
     }
 }

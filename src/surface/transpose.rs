@@ -91,8 +91,8 @@ impl RationalSurface {
     ///
     /// Errors ([`Error::InvalidArgument`]) for a `tol` that is NaN,
     /// negative or infinite, and as
-    /// [`RationalSurface::developability_defect`] ([`Error::Degree`] for a
-    /// surface of degree 1 in neither parameter).
+    /// [`RationalSurface::developability_defect`] ([`Error::NotRuled`] for
+    /// a surface of degree 1 in neither parameter).
     ///
     /// ```
     /// use developable::{Error, RationalSurface};
@@ -262,11 +262,7 @@ mod tests {
     #[test]
     fn surfaces_ruled_in_neither_parameter_are_an_error() {
         let sphere = fixtures::sphere_octant(1.0);
-        let expected = Error::Degree {
-            min: 1,
-            max: 1,
-            found: 2,
-        };
+        let expected = Error::NotRuled { degrees: (2, 2) };
         assert_eq!(sphere.developability_defect(), Err(expected.clone()));
         assert_eq!(
             sphere.transposed().developability_defect(),
@@ -276,7 +272,7 @@ mod tests {
         // (3, 2): the smaller degree is reported.
         assert!(matches!(
             fixtures::general().developability_defect(),
-            Err(Error::Degree { found: 2, .. })
+            Err(Error::NotRuled { .. })
         ));
     }
 

@@ -119,7 +119,11 @@ fn check_bezier_constructors<E: Element>() {
     assert!(RationalBezier::<E>::new(vec![]).is_err());
     assert!(matches!(
         RationalBezier::<E>::new(vec![DVec4::W]),
-        Err(Error::Degree { .. })
+        Err(Error::TooFew {
+            min: 2,
+            found: 1,
+            ..
+        })
     ));
     assert!(matches!(
         RationalBezier::<E>::new(vec![DVec4::W; MAX_DEGREE + 2]),
