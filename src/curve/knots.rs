@@ -25,7 +25,7 @@ const MIN_ABSOLUTE_SPAN: f64 = f64::MIN_POSITIVE / f64::EPSILON;
 /// 2m + 2 knots; the first and last knot values occur at most m + 1 times,
 /// every other value at most m times (so that the curve is continuous);
 /// a non-empty span is at least 1e-12 times the whole knot range long and at
-/// least f64::MIN_POSITIVE/f64::EPSILON ≈ 1.0e-292 (shorter spans have no
+/// least `f64::MIN_POSITIVE / f64::EPSILON` ≈ 1.0e-292 (shorter spans have no
 /// usable parameter resolution and would make the basis functions overflow);
 /// the first and last spans of the domain, `[u_m, u_{m+1}]` and
 /// `[u_n, u_{n+1}]`, are non-empty (otherwise a control element would have
