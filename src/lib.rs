@@ -72,6 +72,7 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 mod curve;
+mod design;
 mod developable;
 mod error;
 mod projective;
