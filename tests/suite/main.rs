@@ -10,6 +10,7 @@
 //!   line of regression, sections, convexity, continuity, the conversion to
 //!   tensor-product surfaces, and their error paths;
 //! * `surface`: rational surfaces (tessellation, grids);
+//! * `design`: the design constructions of the paper (§2, §3, §5);
 //! * `serde` (feature `serde`): JSON round trips and validation.
 //!
 //! `support` holds the shared strategies, comparisons and shapes. Every
@@ -20,6 +21,7 @@
 mod support;
 
 mod curve;
+mod design;
 mod developable;
 mod projective;
 #[cfg(feature = "serde")]

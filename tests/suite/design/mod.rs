@@ -1,0 +1,1 @@
+//! The design constructions (`src/design/`): one module per construction.
