@@ -7,7 +7,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use developable::{DualBSpline, DualBezier, KnotVector, Plane, PlaneCurve};
+use developable::{DualBSpline, DualBezier, KnotVector, Plane, PlaneCurve, ToTensorProduct};
 use glam::DVec4;
 
 fn dual_cubic() -> DualBezier {

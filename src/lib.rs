@@ -44,7 +44,7 @@
 //! scale-free (see [`INCIDENCE_TOLERANCE`], [`DEPENDENCE_TOLERANCE`]).
 //!
 //! ```
-//! use developable::{DualBezier, Element, Plane, PlaneCurve, Point, RationalCurve};
+//! use developable::prelude::*;
 //! use glam::{DVec3, DVec4};
 //!
 //! // A dual quadratic: three tangent planes of the cone x² + y² = z²
@@ -105,12 +105,14 @@ pub use projective::{
     projective_distance, wedge, wedge_homogeneous,
 };
 pub use surface::{
-    CartesianPartials, Edge, EdgeContact, Mesh, RationalSurface, developability_defect,
+    CartesianPartials, Edge, EdgeContact, Mesh, RationalSurface, ToTensorProduct,
+    developability_defect,
 };
 
 /// Everything a program that uses the crate needs in scope: the types, and
 /// the traits whose methods they carry ([`RationalCurve`], [`PointCurve`],
-/// [`PlaneCurve`], [`PointCurveDevelopables`], [`CurveForm`], [`Element`]).
+/// [`PlaneCurve`], [`PointCurveDevelopables`], [`CurveForm`], [`Element`],
+/// [`ToTensorProduct`]).
 /// `use developable::prelude::*;` is enough to call every method.
 ///
 /// ```
@@ -124,7 +126,7 @@ pub mod prelude {
         BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
         DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, KnotVector, Line, Mesh,
         Orientation, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity,
-        RationalBSpline, RationalBezier, RationalCurve, RationalSurface, developability_defect,
-        geometric_continuity, orient_planes, wedge,
+        RationalBSpline, RationalBezier, RationalCurve, RationalSurface, ToTensorProduct,
+        developability_defect, geometric_continuity, orient_planes, wedge,
     };
 }

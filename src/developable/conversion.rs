@@ -10,7 +10,7 @@ use super::products::{JoinedSpans, Piece, regression_vectors, tangent_wedge_raw}
 use crate::curve::{bernstein_roots, bezier_value};
 use crate::error::ReferencePlane;
 use crate::projective::wedge_vectors;
-use crate::{CurveForm, Element, Error, KnotVector, MAX_DEGREE, Plane, RationalSurface};
+use crate::{CurveForm, Element, Error, KnotVector, MAX_DEGREE, Plane};
 
 /// Relative size below which a row vector at a root of its weight counts
 /// as zero (a base point rather than a point at infinity). The weight's
@@ -19,7 +19,7 @@ use crate::{CurveForm, Element, Error, KnotVector, MAX_DEGREE, Plane, RationalSu
 /// leaves a value of the order of the scale.
 const BASE_POINT_TOLERANCE: f64 = 1e-9;
 
-/// Options of [`PlaneCurve::to_tensor_product_with`](crate::PlaneCurve::to_tensor_product_with).
+/// Options of [`ToTensorProduct::to_tensor_product_with`](crate::ToTensorProduct::to_tensor_product_with).
 ///
 /// ```
 /// use developable::Conversion;
@@ -130,10 +130,30 @@ fn finite_rows<C: CurveForm<Element = Plane>>(
     Ok(rows)
 }
 
-/// Orients the rows so that u ∈ [0, 1] runs through the finite segment
-/// between α and β, applies the ratio and builds the surface.
-fn finish(rows: [JoinedSpans; 2], ratio: f64) -> Result<RationalSurface, Error> {
-    let [a, b] = rows;
+/// The control net of the (2m − 2, 1) patch between α and β (eq. 12), as
+/// the surface layer builds it into a `RationalSurface`: the t-knot vector
+/// and, per t-index, the points in α (u = 0) and in β (u = 1).
+pub(crate) struct PatchNet {
+    pub knots: KnotVector,
+    pub net: Vec<Vec<DVec4>>,
+}
+
+/// The net of the developable patch between α and β (eq. 12; see
+/// `ToTensorProduct::to_tensor_product`): the rows after the checks of
+/// [`finite_rows`] and the cuspidal-edge check, oriented so that u ∈ [0, 1]
+/// runs through the finite segment between α and β, with the ratio applied.
+pub(crate) fn patch_net<C: CurveForm<Element = Plane>>(
+    curve: &C,
+    alpha: Plane,
+    beta: Plane,
+    options: &Conversion,
+) -> Result<PatchNet, Error> {
+    let [a, b] = finite_rows(curve, alpha, beta, options.ratio)?;
+    if !options.allow_cuspidal_edge
+        && let Some(&(start, end)) = cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces).first()
+    {
+        return Err(Error::CuspidalEdge { start, end });
+    }
     // No root: each weight has one sign over the domain. Equal signs make
     // (1 − u)·w_α + u·w_β ≠ 0 for u ∈ [0, 1].
     // The weight at the start of the domain is the first Bézier weight.
@@ -142,34 +162,18 @@ fn finish(rows: [JoinedSpans; 2], ratio: f64) -> Result<RationalSurface, Error> 
         b.pieces[0].vectors[0].w.signum(),
     );
     // Same sign for both rows, and positive weights (what NURBS consumers expect).
+    let ratio = options.ratio;
     let (fa, fb) = (wa, if wa == wb { ratio * wa } else { -ratio * wa });
-    let net: Vec<Vec<DVec4>> = a
+    let net = a
         .control
         .into_iter()
         .zip(b.control)
         .map(|(x, y)| vec![x * fa, y * fb])
         .collect();
-    let knots_u = KnotVector::bezier(1)?;
-    RationalSurface::new(a.knots, knots_u, net)
-}
-
-/// The developable between α and β as one rational surface of degree
-/// (2m − 2, 1) in the same form as the curve (eq. 12; see
-/// [`PlaneCurve::to_tensor_product`](crate::PlaneCurve::to_tensor_product)).
-pub(crate) fn convert<C: CurveForm<Element = Plane>>(
-    curve: &C,
-    alpha: Plane,
-    beta: Plane,
-    options: &Conversion,
-) -> Result<RationalSurface, Error> {
-    let rows = finite_rows(curve, alpha, beta, options.ratio)?;
-    if !options.allow_cuspidal_edge
-        && let Some(&(start, end)) =
-            cuspidal_in(curve, alpha, beta, &rows[0].pieces, &rows[1].pieces).first()
-    {
-        return Err(Error::CuspidalEdge { start, end });
-    }
-    finish(rows, options.ratio)
+    Ok(PatchNet {
+        knots: a.knots,
+        net,
+    })
 }
 
 /// The parameter intervals where the line of regression lies inside the
@@ -282,114 +286,4 @@ pub(crate) fn cuspidal_intervals<C: CurveForm<Element = Plane>>(
 ) -> Result<Vec<(f64, f64)>, Error> {
     let [a, b] = finite_rows(curve, alpha, beta, 1.0)?;
     Ok(cuspidal_in(curve, alpha, beta, &a.pieces, &b.pieces))
-}
-
-#[cfg(test)]
-mod tests {
-    use glam::DVec4;
-
-    use super::*;
-    use crate::{DualBSpline, DualBezier, PlaneCurve};
-
-    /// The osculating planes of the twisted cubic (t, t², t³), t ∈ [0, 1]:
-    /// its point of regression at t is (t, t², t³), at x = t.
-    fn twisted_cubic() -> DualBezier {
-        DualBezier::new(vec![
-            DVec4::new(0.0, 0.0, -1.0, 0.0),
-            DVec4::new(0.0, 1.0, -1.0, 0.0),
-            DVec4::new(-1.0, 2.0, -1.0, 0.0),
-            DVec4::new(-3.0, 3.0, -1.0, 1.0),
-        ])
-        .unwrap()
-    }
-
-    fn x_plane(x: f64) -> Plane {
-        Plane::from_equation(1.0, 0.0, 0.0, -x).unwrap()
-    }
-
-    #[test]
-    fn cuspidal_intervals_of_the_tangent_surface_of_the_twisted_cubic() {
-        let u = twisted_cubic();
-        // Every generator crosses x = t between x = −1 and x = 2.
-        assert_eq!(
-            u.cuspidal_intervals(x_plane(-1.0), x_plane(2.0)).unwrap(),
-            [(0.0, 1.0)]
-        );
-        // Beyond x = 1 on both planes: one sheet, no edge.
-        assert!(
-            u.cuspidal_intervals(x_plane(1.2), x_plane(2.0))
-                .unwrap()
-                .is_empty()
-        );
-        assert!(u.to_tensor_product(x_plane(1.2), x_plane(2.0)).is_ok());
-        // Between x = 0.5 and x = 2 the edge is inside for t ∈ (0.5, 1].
-        let i = u.cuspidal_intervals(x_plane(0.5), x_plane(2.0)).unwrap();
-        assert_eq!(i.len(), 1);
-        assert!((i[0].0 - 0.5).abs() < 1e-12 && i[0].1 == 1.0, "{i:?}");
-        // The same as a B-spline, split at t = 0.25: the intervals join.
-        let b = DualBSpline::from_bezier(&u).insert_knot(0.25).unwrap();
-        let j = b.cuspidal_intervals(x_plane(-1.0), x_plane(2.0)).unwrap();
-        assert_eq!(j, [(0.0, 1.0)]);
-        // The conversion refuses it by default and names the interval.
-        assert_eq!(
-            u.to_tensor_product(x_plane(0.5), x_plane(2.0)).unwrap_err(),
-            Error::CuspidalEdge {
-                start: i[0].0,
-                end: 1.0
-            }
-        );
-        let folded = Conversion {
-            allow_cuspidal_edge: true,
-            ..Conversion::default()
-        };
-        assert!(
-            u.to_tensor_product_with(x_plane(0.5), x_plane(2.0), &folded)
-                .is_ok()
-        );
-    }
-
-    #[test]
-    fn a_cone_has_an_edge_in_the_patch_only_across_its_vertex() {
-        // Tangent planes of x² + y² = z² (vertex at the origin).
-        let cone = DualBezier::new(vec![
-            DVec4::new(1.0, 0.0, -1.0, 0.0),
-            DVec4::new(0.0, 1.0, 0.0, 0.0),
-            DVec4::new(-1.0, 0.0, -1.0, 0.0),
-        ])
-        .unwrap();
-        let z = |c: f64| Plane::from_equation(0.0, 0.0, 1.0, -c).unwrap();
-        assert!(cone.cuspidal_intervals(z(1.0), z(2.0)).unwrap().is_empty());
-        assert_eq!(
-            cone.cuspidal_intervals(z(-1.0), z(2.0)).unwrap(),
-            [(0.0, 1.0)]
-        );
-        // A cylinder's edge is at infinity: never in a finite patch.
-        let cylinder = DualBezier::new(vec![
-            DVec4::new(1.0, 0.0, 0.0, -1.0),
-            DVec4::new(1.0, 1.0, 0.0, -1.0),
-            DVec4::new(0.0, 1.0, 0.0, -1.0),
-        ])
-        .unwrap();
-        assert!(
-            cylinder
-                .cuspidal_intervals(z(-1.0), z(2.0))
-                .unwrap()
-                .is_empty()
-        );
-    }
-
-    #[test]
-    fn equal_control_planes_name_the_undefined_generator() {
-        let p = DVec4::new(1.0, 0.0, 0.2, -1.0);
-        let u = DualBezier::new(vec![p, 2.0 * p, DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
-        let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
-        assert!(matches!(
-            u.to_tensor_product(Plane::XY, beta),
-            Err(Error::Degenerate {
-                what: crate::Undefined::Generator,
-                t: 0.0,
-                u: None
-            })
-        ));
-    }
 }

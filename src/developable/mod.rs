@@ -28,6 +28,7 @@ pub(crate) use convexity::convexity_criterion;
 
 pub use classify::{CLASSIFICATION_TOLERANCE, Classification, DevelopableKind};
 pub use conversion::Conversion;
+pub(crate) use conversion::{PatchNet, patch_net};
 pub use default_frames::{Bisector, FrameChoice, default_frame_planes};
 pub use orient::{Orientation, orient_planes};
 pub use plane_curve::PlaneCurve;

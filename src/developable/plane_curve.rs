@@ -3,10 +3,9 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use super::conversion::Conversion;
 use super::section::SectionLines;
 use super::{CLASSIFICATION_TOLERANCE, Classification};
-use crate::{CurveForm, Error, Line, Plane, Point, RationalSurface};
+use crate::{CurveForm, Error, Line, Plane, Point};
 
 /// The envelope geometry of a rational curve of planes U(t), i.e. of a
 /// developable surface in dual form (implemented for every
@@ -245,79 +244,6 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
         super::products::osculating_wedge(self)
     }
 
-    /// The developable patch between two reference planes α and β as a
-    /// rational tensor-product surface of degree (2m − 2, 1) (eq. 12): row
-    /// u = 0 is the section with α, row u = 1 the section with β
-    /// ([`PlaneCurve::section`], eq. 11), so the lines t = const are the
-    /// generators:
-    ///
-    /// ```text
-    /// S(t, u) = Σₖ Σⱼ N_k^{2m−2}(t)·B_j^1(u)·P_{k,j},   P_{k,0} = P_k(α),  P_{k,1} = λ·P_k(β)
-    /// ```
-    ///
-    /// A dual Bézier curve gives a Bézier patch; a dual B-spline one NURBS
-    /// surface, C^{m−μ−1} at a knot of multiplicity μ, which appears with
-    /// multiplicity m − 1 + μ. It never uses the line of regression, so
-    /// cones, cylinders and surfaces near them convert exactly. The sign of
-    /// λ is chosen so that u ∈ [0, 1] spans the finite segment between α
-    /// and β (the weights of both rows get the same sign), |λ| = 1.
-    ///
-    /// Errors: m < 2; α = β ([`Error::CoincidentReferencePlanes`]); a
-    /// reference plane containing a generator
-    /// ([`Error::ReferenceContainsGenerator`], both:
-    /// [`Error::SharedGenerator`]; an undefined generator:
-    /// [`Error::Degenerate`]); a section through infinity
-    /// ([`Error::PatchAtInfinity`]); a knot of multiplicity m
-    /// ([`Error::GeneratorJump`]); and a patch that contains part of the
-    /// line of regression, where the surface has a cuspidal edge
-    /// ([`Error::CuspidalEdge`] with the first such parameter interval; see
-    /// [`PlaneCurve::cuspidal_intervals`], and
-    /// [`Conversion::allow_cuspidal_edge`] to convert it anyway).
-    ///
-    /// ```
-    /// use developable::prelude::*;
-    /// use glam::DVec4;
-    /// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
-    ///     DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::new(-0.3, -1.0, 0.5, -1.2)]).unwrap();
-    /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap(); // z = 0.5
-    /// let s = u.to_tensor_product(Plane::XY, beta).unwrap();
-    /// assert_eq!(s.degrees(), (4, 1));
-    /// let x = Point::from_homogeneous(s.eval_homogeneous(0.3, 0.6).unwrap()).unwrap();
-    /// assert!(u.eval(0.3).unwrap().contains(x) && u.generator(0.3).unwrap().contains(x));
-    /// ```
-    fn to_tensor_product(&self, alpha: Plane, beta: Plane) -> Result<RationalSurface, Error> {
-        super::conversion::convert(self, alpha, beta, &Conversion::default())
-    }
-
-    /// [`PlaneCurve::to_tensor_product`] with options: the ratio λ > 0 of
-    /// the β row (the paper's remark after eq. 12: it only
-    /// reparameterizes the generators, u ↦ λu/((1 − u) + λu)), and whether
-    /// a patch with a cuspidal edge is converted.
-    ///
-    /// ```
-    /// use developable::prelude::*;
-    /// use glam::DVec4;
-    /// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
-    ///     DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
-    /// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
-    /// let three = Conversion { ratio: 3.0, ..Conversion::default() };
-    /// let (a, b) = (u.to_tensor_product(Plane::XY, beta).unwrap(),
-    ///     u.to_tensor_product_with(Plane::XY, beta, &three).unwrap());
-    /// // Same generator, other point on it: u = ¼ with λ = 3 is u = ½ with λ = 1.
-    /// let (p, q) = (a.point(0.4, 0.5).unwrap(), b.point(0.4, 0.25).unwrap());
-    /// assert!((p - q).length() < 1e-14);
-    /// let bad = Conversion { ratio: -1.0, ..Conversion::default() };
-    /// assert!(u.to_tensor_product_with(Plane::XY, beta, &bad).is_err());
-    /// ```
-    fn to_tensor_product_with(
-        &self,
-        alpha: Plane,
-        beta: Plane,
-        options: &Conversion,
-    ) -> Result<RationalSurface, Error> {
-        super::conversion::convert(self, alpha, beta, options)
-    }
-
     /// The parameter intervals [t₀, t₁] (sorted, disjoint) on which the
     /// patch between α and β contains the line of regression: the
     /// generator's point of regression R(t) lies strictly between its
@@ -335,7 +261,9 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// [`MAX_DEGREE`](crate::MAX_DEGREE), on 8·(3m − 6) breakpoints per
     /// span in addition); each factor counts as zero below 1e-12 of its
     /// scale. Empty for cones and cylinders whose vertex lies outside the
-    /// strip. Errors as [`PlaneCurve::to_tensor_product`] for the inputs.
+    /// strip. Errors as
+    /// [`ToTensorProduct::to_tensor_product`](crate::ToTensorProduct::to_tensor_product)
+    /// for the inputs.
     ///
     /// ```
     /// use developable::prelude::*;
@@ -412,15 +340,13 @@ mod tests {
             b.line_of_regression().unwrap(),
         );
         assert_eq!(r.control_vectors(), q.control_vectors());
-        let (x, y) = (
-            u.to_tensor_product(Plane::XY, beta),
-            b.to_tensor_product(Plane::XY, beta),
+        let net =
+            |c: &dyn Fn() -> Result<super::super::PatchNet, Error>| c().map(|p| (p.knots, p.net));
+        let options = super::super::Conversion::default();
+        assert_eq!(
+            net(&|| super::super::patch_net(&u, Plane::XY, beta, &options)),
+            net(&|| super::super::patch_net(&b, Plane::XY, beta, &options))
         );
-        match (x, y) {
-            (Ok(x), Ok(y)) => assert_eq!(x, y),
-            (Err(x), Err(y)) => assert_eq!(x, y),
-            (x, y) => panic!("{x:?} vs {y:?}"),
-        }
     }
 
     #[test]

@@ -631,7 +631,7 @@ fn kink(a: &Jet, b: &Jet) -> Option<f64> {
 mod tests {
     use super::super::fixtures;
     use super::*;
-    use crate::{Conversion, PlaneCurve};
+    use crate::{Conversion, ToTensorProduct};
     use glam::DVec4;
     use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2};
 

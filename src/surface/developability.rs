@@ -163,7 +163,7 @@ mod tests {
     use super::super::fixtures;
     use super::*;
     use crate::KnotVector;
-    use crate::PlaneCurve;
+    use crate::ToTensorProduct;
 
     #[test]
     fn developables_have_rounding_sized_defect() {

@@ -29,6 +29,7 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 mod contact;
+mod conversion;
 mod curvature;
 mod developability;
 mod grid;
@@ -42,6 +43,7 @@ mod weighted;
 mod fixtures;
 
 pub use contact::{Edge, EdgeContact};
+pub use conversion::ToTensorProduct;
 pub use developability::developability_defect;
 pub use mesh::Mesh;
 pub use partials::CartesianPartials;

@@ -3,8 +3,8 @@
 //! (zero vectors, bad knots, wrong counts, singular matrices are rejected).
 
 use developable::{
-    DualBSpline, DualBezier, KnotVector, Line, Plane, PlaneCurve, Point, Projectivity,
-    RationalCurve,
+    DualBSpline, DualBezier, KnotVector, Line, Plane, Point, Projectivity, RationalCurve,
+    ToTensorProduct,
 };
 use glam::{DVec3, DVec4};
 

@@ -7,7 +7,7 @@
 //! `developable::fixtures` (cones, cylinders, the tangent surface of the
 //! twisted cubic).
 
-use developable::{Plane, PlaneCurve};
+use developable::{Plane, ToTensorProduct};
 use glam::DVec4;
 
 use crate::support::{cylinder, pl};

@@ -15,7 +15,7 @@
 
 use developable::{
     Conversion, DevelopableKind, DualBezier, Element, Error, FrameChoice, Line, Plane, PlaneCurve,
-    Point, PointCurve, Projectivity, RationalCurve, SectionLines,
+    Point, PointCurve, Projectivity, RationalCurve, SectionLines, ToTensorProduct,
 };
 use glam::{DVec3, DVec4};
 

@@ -8,7 +8,8 @@
 use developable::{
     Bisector, Conversion, DevelopableKind, DualBSpline, DualBezier, Element, Error, FrameChoice,
     Index, KnotVector, MAX_DEGREE, Plane, PlaneCurve, Point, PointCurve, RationalCurve,
-    RationalSurface, ReferencePlane, Undefined, default_frame_planes, projective_distance,
+    RationalSurface, ReferencePlane, ToTensorProduct, Undefined, default_frame_planes,
+    projective_distance,
 };
 use glam::{DVec3, DVec4};
 

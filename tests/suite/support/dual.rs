@@ -6,7 +6,7 @@ use std::ops::RangeInclusive;
 
 use developable::{
     Conversion, DualBSpline, DualBezier, Error, Plane, PlaneCurve, Projectivity, RationalCurve,
-    RationalSurface, projective_distance,
+    RationalSurface, ToTensorProduct, projective_distance,
 };
 use glam::{DVec3, DVec4};
 use proptest::collection::vec;
