@@ -3,6 +3,11 @@
 //! ([notes](crate::math) §2).
 
 use super::MAX_DEGREE;
+
+/// The most Bernstein coefficients the root finder takes: degree 3·MAX_DEGREE,
+/// enough for the products of the crate (a line of regression of a dual
+/// curve of degree m ≤ 17, degree 3m − 6, besides curves of degree ≤ MAX_DEGREE).
+pub(crate) const MAX_ROOT_DEGREE: usize = 3 * MAX_DEGREE;
 use crate::projective::DEPENDENCE_TOLERANCE;
 
 /// The number of sign changes of a sequence, skipping zeros.
@@ -29,8 +34,12 @@ pub(crate) fn bernstein_roots(c: &[f64], a: f64, b: f64, scale: f64, out: &mut V
     if c.iter().all(|&x| x == 0.0) {
         return false;
     }
+    // Longer inputs do not occur in the crate (see MAX_ROOT_DEGREE); they
+    // would be truncated, so refuse them loudly in debug builds.
+    debug_assert!(c.len() <= MAX_ROOT_DEGREE + 1, "{} coefficients", c.len());
+    let c = &c[..c.len().min(MAX_ROOT_DEGREE + 1)];
     let m = c.len() - 1;
-    let mut coeffs = [0.0; MAX_DEGREE + 1];
+    let mut coeffs = [0.0; MAX_ROOT_DEGREE + 1];
     let max = c.iter().fold(0.0_f64, |acc, x| acc.max(x.abs()));
     for (k, &x) in coeffs.iter_mut().zip(c) {
         *k = x / max;
@@ -82,7 +91,7 @@ fn deflate(c: &mut [f64]) -> usize {
 
 /// The value of a Bernstein polynomial at s by de Casteljau.
 fn bernstein_value(c: &[f64], s: f64) -> f64 {
-    let mut b = [0.0; MAX_DEGREE + 1];
+    let mut b = [0.0; MAX_ROOT_DEGREE + 1];
     let n = c.len();
     b[..n].copy_from_slice(c);
     for r in 1..n {
@@ -96,7 +105,7 @@ fn bernstein_value(c: &[f64], s: f64) -> f64 {
 /// Roots strictly inside (a, b). `zero`: threshold for a negligible value
 /// relative to the coefficients' scale (about 1).
 fn interior_roots(c: &[f64], a: f64, b: f64, zero: f64, depth: usize, out: &mut Vec<f64>) {
-    let mut buf = [0.0; MAX_DEGREE + 1];
+    let mut buf = [0.0; MAX_ROOT_DEGREE + 1];
     buf[..c.len()].copy_from_slice(c);
     let len = deflate(&mut buf[..c.len()]);
     let c = &buf[..len];
@@ -119,9 +128,9 @@ fn interior_roots(c: &[f64], a: f64, b: f64, zero: f64, depth: usize, out: &mut 
     }
     // Split at the midpoint by de Casteljau.
     let n = len;
-    let mut left = [0.0; MAX_DEGREE + 1];
-    let mut right = [0.0; MAX_DEGREE + 1];
-    let mut pts = [0.0; MAX_DEGREE + 1];
+    let mut left = [0.0; MAX_ROOT_DEGREE + 1];
+    let mut right = [0.0; MAX_ROOT_DEGREE + 1];
+    let mut pts = [0.0; MAX_ROOT_DEGREE + 1];
     pts[..n].copy_from_slice(c);
     for r in 0..n {
         left[r] = pts[0];

@@ -10,7 +10,7 @@ use super::products::{JoinedSpans, Piece, regression_vectors, tangent_wedge_raw}
 use crate::curve::{bernstein_roots, bezier_value};
 use crate::error::ReferencePlane;
 use crate::projective::wedge_vectors;
-use crate::{CurveForm, Element, Error, KnotVector, MAX_DEGREE, Plane};
+use crate::{CurveForm, Element, Error, KnotVector, Plane};
 
 /// Relative size below which a row vector at a root of its weight counts
 /// as zero (a base point rather than a point at infinity). The weight's
@@ -188,13 +188,12 @@ fn cuspidal_in<C: CurveForm<Element = Plane>>(
 ) -> Vec<(f64, f64)> {
     let (al, be) = (alpha.homogeneous(), beta.homogeneous());
     let common = super::products::common_factor(curve.control_vectors());
-    let m = curve.degree();
-    // The Bernstein coefficients of R (degree 3m − 6) while the root finder
-    // takes them; above that, breakpoints by sampling.
+    // The Bernstein coefficients of R (degree 3m − 6 ≤ 45 for m ≤ 17,
+    // within the root finder's MAX_ROOT_DEGREE).
     let mut regression = Vec::new();
     curve.visit_bezier_pieces(&mut |_, _, bezier| {
         let scaled: Vec<DVec4> = bezier.iter().map(|v| *v / common).collect();
-        regression.push((3 * m - 6 <= MAX_DEGREE).then(|| regression_vectors(&scaled)));
+        regression.push(regression_vectors(&scaled));
     });
     let scale = |v: &[DVec4]| v.iter().map(|x| x.length()).fold(0.0_f64, f64::max);
     let mut out: Vec<(f64, f64)> = Vec::new();
@@ -204,14 +203,7 @@ fn cuspidal_in<C: CurveForm<Element = Plane>>(
         // factors α·R, β·R, β·A, α·B (A, B: the rows; their weights have
         // no roots once the patch is finite).
         let mut breaks = vec![lo, hi];
-        let mut factors = vec![(&pa.vectors, be), (&pb.vectors, al)];
-        match r {
-            Some(r) => factors.extend([(r, al), (r, be)]),
-            None => {
-                let n = 8 * (3 * m - 6);
-                breaks.extend((1..n).map(|k| lo + (hi - lo) * k as f64 / n as f64));
-            }
-        }
+        let factors = [(&pa.vectors, be), (&pb.vectors, al), (r, al), (r, be)];
         for (vectors, plane) in factors {
             let f: Vec<f64> = vectors.iter().map(|v| v.dot(plane)).collect();
             // A factor that vanishes identically makes the test false on the span.

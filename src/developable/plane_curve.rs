@@ -256,10 +256,8 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// ```
     ///
     /// a polynomial condition whose sign changes only at roots of the
-    /// factors, which are found per span by the crate's Bernstein root
-    /// finder (for degrees m > 12, where R has degree above
-    /// [`MAX_DEGREE`](crate::MAX_DEGREE), on 8·(3m − 6) breakpoints per
-    /// span in addition); each factor counts as zero below 1e-12 of its
+    /// factors (degree ≤ 3m − 6), which are found per span by the crate's
+    /// Bernstein root finder; each factor counts as zero below 1e-12 of its
     /// scale. Empty for cones and cylinders whose vertex lies outside the
     /// strip. Errors as
     /// [`ToTensorProduct::to_tensor_product`](crate::ToTensorProduct::to_tensor_product)
