@@ -4,9 +4,9 @@
 
 use super::MAX_DEGREE;
 
-/// The most Bernstein coefficients the root finder takes: degree 3·MAX_DEGREE,
+/// The most Bernstein coefficients the root finder takes: degree 3·`MAX_DEGREE`,
 /// enough for the products of the crate (a line of regression of a dual
-/// curve of degree m ≤ 17, degree 3m − 6, besides curves of degree ≤ MAX_DEGREE).
+/// curve of degree m ≤ 17, degree 3m − 6, besides curves of degree ≤ `MAX_DEGREE`).
 pub(crate) const MAX_ROOT_DEGREE: usize = 3 * MAX_DEGREE;
 use crate::projective::DEPENDENCE_TOLERANCE;
 
