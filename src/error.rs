@@ -225,6 +225,32 @@ pub enum Error {
         /// End of that interval.
         end: f64,
     },
+    /// A reference plane of a conversion or section passes through the
+    /// vertex of a cone: its section is the vertex alone (every generator
+    /// meets the plane there), V·w(t), and here a Bernstein coefficient of
+    /// w vanishes, so the row has a zero control vector. (When none
+    /// vanishes, the patch converts: it runs from the apex.)
+    PlaneThroughVertex {
+        /// Which plane.
+        plane: ReferencePlane,
+    },
+    /// The vertex of a projecting cone lies in the plane of a planar curve:
+    /// the "cone" is that plane.
+    VertexInCurvePlane,
+    /// The vertex of a projecting cone lies on the first or last tangent
+    /// line of the curve, so the cone's tangent plane there is undefined.
+    VertexOnTangent {
+        /// The end of the domain.
+        t: f64,
+    },
+    /// A knot vector that is not the single span [0, 1], where a Bézier
+    /// curve was asked for.
+    NotBezierKnots {
+        /// The knot vector's domain.
+        domain: (f64, f64),
+        /// Its number of distinct knot values minus one.
+        spans: usize,
+    },
     /// An interior knot of multiplicity m of a dual B-spline of degree m:
     /// the tangent planes are continuous there but the generator jumps, so
     /// the curve must be split there before conversion.
@@ -371,8 +397,12 @@ pub enum ElementDefect {
     PlaneAtInfinity,
     /// The reference point lies on this plane, so it is on neither side.
     PointOnPlane,
-    /// The section plane coincides with this control or frame plane.
+    /// The section plane coincides with this control plane.
     SectionPlaneCoincides,
+    /// The section plane coincides with the frame plane of this leg.
+    SectionPlaneIsFrame,
+    /// Plücker coordinates that are zero, not finite or off the Klein quadric.
+    NotALine,
 }
 
 /// Why the data of [`two_view_traces`](crate::two_view_traces) fail.
@@ -404,6 +434,8 @@ pub enum Argument {
     ContinuationRatio,
     /// A tolerance (non-negative and finite).
     Tolerance,
+    /// A parameter value (finite).
+    Parameter,
     /// A model size (positive and finite).
     Size,
 }
@@ -484,6 +516,10 @@ impl fmt::Display for ElementDefect {
             ElementDefect::PlaneAtInfinity => "a plane at infinity has no bisector",
             ElementDefect::PointOnPlane => "the reference point lies on this plane",
             ElementDefect::SectionPlaneCoincides => "the section plane coincides with this plane",
+            ElementDefect::SectionPlaneIsFrame => {
+                "the section plane coincides with the frame plane of this leg"
+            }
+            ElementDefect::NotALine => "not a line (zero, non-finite or off the Klein quadric)",
         })
     }
 }
@@ -521,6 +557,7 @@ impl fmt::Display for Argument {
             Argument::RowRatio => "row ratio (must be positive and finite)",
             Argument::ContinuationRatio => "continuation ratio (must be positive and finite)",
             Argument::Tolerance => "tolerance (must be non-negative and finite)",
+            Argument::Parameter => "parameter (must be finite)",
             Argument::Size => "model size (must be positive and finite)",
         })
     }
@@ -628,9 +665,28 @@ impl fmt::Display for Error {
                 f,
                 "the patch contains the line of regression (a cuspidal edge) for t in [{start}, {end}]"
             ),
+            Error::PlaneThroughVertex { plane } => write!(
+                f,
+                "{plane} passes through the vertex of the cone: its section is the vertex alone"
+            ),
+            Error::VertexInCurvePlane => {
+                write!(
+                    f,
+                    "the vertex lies in the plane of the curve: the cone is that plane"
+                )
+            }
+            Error::VertexOnTangent { t } => write!(
+                f,
+                "the vertex lies on the tangent line at t = {t}: no tangent plane of the cone there"
+            ),
+            Error::NotBezierKnots { domain, spans } => write!(
+                f,
+                "a Bézier curve needs the single span [0, 1], the knots have {spans} spans over [{}, {}]",
+                domain.0, domain.1
+            ),
             Error::GeneratorJump { knot } => write!(
                 f,
-                "knot {knot} has multiplicity equal to the degree: the generator jumps there (split the curve first)"
+                "knot {knot} has multiplicity equal to the degree: the tangent element (a developable's generator, a curve's tangent) jumps there (split the curve first)"
             ),
             Error::InvalidArgument { what, value } => write!(f, "invalid {what}: {value}"),
             Error::BufferLength { expected, found } => {

@@ -215,7 +215,12 @@ impl<E: Element> RationalBezier<E> {
                 pts[i] = pts[i].lerp(pts[i + 1], t);
             }
         }
-        let check = |v: Vec<DVec4>| Self::new(v).map_err(|_| Error::BasePoint { t });
+        // A zero end vector of a piece is C(t) itself: a base point there;
+        // other errors (an interior zero vector) are reported as they are.
+        let check = |v: Vec<DVec4>| {
+            let ends_zero = v.first() == Some(&DVec4::ZERO) || v.last() == Some(&DVec4::ZERO);
+            Self::new(v).map_err(|e| if ends_zero { Error::BasePoint { t } } else { e })
+        };
         Ok((check(left)?, check(right)?))
     }
 

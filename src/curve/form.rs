@@ -71,10 +71,17 @@ impl<E: Element> CurveForm for RationalBezier<E> {
     ) -> Result<RationalBezier<F>, Error> {
         let single = KnotVector::bezier(knots.degree())?;
         if knots != single {
+            // Not the single span [0, 1]: the Bézier form cannot hold it.
+            return Err(Error::NotBezierKnots {
+                domain: knots.domain(),
+                spans: knots.distinct().len().saturating_sub(1),
+            });
+        }
+        if control.len() != knots.control_count() {
             return Err(Error::Count {
-                what: crate::Counted::BezierPieces,
-                expected: 1,
-                found: knots.distinct().len().saturating_sub(1),
+                what: crate::Counted::ControlElements,
+                expected: knots.control_count(),
+                found: control.len(),
             });
         }
         RationalBezier::new(control)

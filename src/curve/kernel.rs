@@ -172,8 +172,8 @@ pub fn bernstein(degree: usize, i: usize, t: f64) -> Result<f64, crate::Error> {
         });
     }
     if !t.is_finite() {
-        return Err(crate::Error::NonFinite {
-            at: crate::Index::Element(0),
+        return Err(crate::Error::InvalidArgument {
+            what: crate::Argument::Parameter,
             value: t,
         });
     }

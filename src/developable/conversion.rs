@@ -114,7 +114,9 @@ fn finite_rows<C: CurveForm<Element = Plane>>(
         // Both rows vanish: either the generator itself is undefined there
         // (two coincident planes of the penultimate step, e.g. equal
         // consecutive control planes at an end) or α ∩ β is that generator.
-        curve.tangent(ta)?;
+        curve
+            .tangent(ta)
+            .map_err(|e| super::products::coincident_end_elements(curve, ta).unwrap_or(e))?;
         return Err(Error::SharedGenerator { t: ta });
     }
     for (root, plane) in roots
@@ -125,6 +127,20 @@ fn finite_rows<C: CurveForm<Element = Plane>>(
             Some((t, true)) => return Err(Error::ReferenceContainsGenerator { t, plane }),
             Some((t, false)) => return Err(Error::PatchAtInfinity { t, plane }),
             None => {}
+        }
+    }
+    // A reference plane through a cone's vertex gives the vertex alone as
+    // its row — a valid boundary (the patch runs from the apex) unless a
+    // Bernstein coefficient of the row's weight vanishes: a zero vector.
+    for (row, (gamma, plane)) in rows
+        .iter()
+        .zip([(alpha, ReferencePlane::Alpha), (beta, ReferencePlane::Beta)])
+    {
+        if row.control.contains(&DVec4::ZERO)
+            && let Some(e) =
+                super::products::through_fixed_osculant(curve, gamma.homogeneous(), plane)
+        {
+            return Err(e);
         }
     }
     Ok(rows)

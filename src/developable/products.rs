@@ -196,7 +196,16 @@ pub(crate) fn tangent_wedge<C: CurveForm>(
     check_end_incidence(curve, gamma.vector())?;
     let mut joined = tangent_wedge_raw(curve, gamma.vector())?;
     prefer_positive_weights(&mut joined.control);
-    C::assemble(joined.knots, joined.control)
+    let zero = joined.control.contains(&DVec4::ZERO);
+    C::assemble(joined.knots, joined.control).map_err(|e| {
+        // A plane through a cone's vertex: the section is the vertex alone.
+        if zero {
+            through_fixed_osculant(curve, gamma.vector(), crate::ReferencePlane::Section)
+                .unwrap_or(e)
+        } else {
+            e
+        }
+    })
 }
 
 /// Errors where γ contains the first or last tangent element C ∧ C′ (a
@@ -208,18 +217,85 @@ fn check_end_incidence<C: CurveForm>(curve: &C, gamma: DVec4) -> Result<(), Erro
     let (start, end) = curve.domain();
     let g = rescaled(gamma);
     for t in [start, end] {
-        curve.tangent(t)?;
+        curve
+            .tangent(t)
+            .map_err(|e| coincident_end_elements(curve, t).unwrap_or(e))?;
         let [a, b] = curve.penultimate(t)?;
         let (a, b) = (rescaled(a), rescaled(b));
         let w = wedge_vectors(a, b, g);
         if w.length() <= crate::DEPENDENCE_TOLERANCE * a.length() * b.length() * g.length() {
-            return Err(Error::ReferenceContainsGenerator {
-                t,
-                plane: crate::ReferencePlane::Section,
+            return Err(if <C::Element as Element>::KIND == "point" {
+                Error::VertexOnTangent { t }
+            } else {
+                Error::ReferenceContainsGenerator {
+                    t,
+                    plane: crate::ReferencePlane::Section,
+                }
             });
         }
     }
     Ok(())
+}
+
+/// [`Error::CoincidentElements`] when the tangent element at an end of the
+/// domain is undefined because the two control elements there coincide
+/// (the penultimate elements at the end of a clamped curve are its first
+/// or last two control vectors), `None` otherwise.
+pub(crate) fn coincident_end_elements<C: RationalCurve>(curve: &C, t: f64) -> Option<Error> {
+    let (start, end) = curve.domain();
+    let v = curve.control_vectors();
+    let n = v.len();
+    let index = if t == start {
+        0
+    } else if t == end {
+        n.checked_sub(2)?
+    } else {
+        return None;
+    };
+    let pen = curve.penultimate(t).ok()?;
+    let same_as_control = pen == [v[index], v[index + 1]];
+    let coincide =
+        crate::projective_distance(v[index], v[index + 1]) <= crate::DEPENDENCE_TOLERANCE;
+    (same_as_control && coincide).then_some(Error::CoincidentElements { index })
+}
+
+/// Whether the curve's osculant is one fixed element incident with γ: for a
+/// curve of planes, a cone whose vertex lies on the plane γ (every
+/// generator meets γ at the vertex, so the section is that point alone);
+/// for a curve of points, a planar curve and a point γ in its plane (the
+/// projecting "cone" is that plane). Then a product C ∧ C′ ∧ γ has zero
+/// Bernstein coefficients. Checked at both ends of the domain, with the
+/// scale-free [`INCIDENCE_TOLERANCE`](crate::INCIDENCE_TOLERANCE).
+pub(crate) fn fixed_osculant_on<C: RationalCurve>(curve: &C, gamma: DVec4) -> bool {
+    let (start, end) = curve.domain();
+    let (Ok(p), Ok(q)) = (curve.osculant(start), curve.osculant(end)) else {
+        return false;
+    };
+    let Ok(g) = C::Element::from_vector(gamma) else {
+        return false;
+    };
+    p.coincides(q) && g.is_incident_within(p, crate::INCIDENCE_TOLERANCE)
+}
+
+/// The error for a product with a zero Bernstein coefficient caused by
+/// [`fixed_osculant_on`], `None` for other causes.
+pub(crate) fn through_fixed_osculant<C: RationalCurve>(
+    curve: &C,
+    gamma: DVec4,
+    plane: crate::ReferencePlane,
+) -> Option<Error> {
+    if !fixed_osculant_on(curve, gamma) {
+        return None;
+    }
+    if <C::Element as Element>::KIND == "point" {
+        return Some(Error::VertexInCurvePlane);
+    }
+    // A cylinder's vertex is at infinity: a plane parallel to its
+    // generators gives a section through infinity, reported as such.
+    let finite = curve
+        .osculant(curve.domain().0)
+        .is_ok_and(|v| v.vector().w.abs() > crate::DEPENDENCE_TOLERANCE * v.vector().length());
+    finite.then_some(Error::PlaneThroughVertex { plane })
 }
 
 /// [`tangent_wedge`] before validation, with γ as a raw vector (its scale
@@ -257,6 +333,13 @@ pub(crate) fn osculating_wedge<C: CurveForm>(curve: &C) -> Result<C::With<Dual<C
                 found: mu,
             });
         }
+    }
+    // An undefined osculant at an end (e.g. equal consecutive control
+    // elements there) would be a zero end vector: name it.
+    for t in [a, b] {
+        curve
+            .osculant(t)
+            .map_err(|e| coincident_end_elements(curve, t).unwrap_or(e))?;
     }
     let mut joined = join_spans_raw(curve, 3 * m - 6, |mu| 2 * m - 4 + mu, 3, regression_vectors)?;
     prefer_positive_weights(&mut joined.control);

@@ -25,22 +25,22 @@ pub(crate) fn section_lines_of<E: Element>(
     control: &[glam::DVec4],
     gamma: E,
 ) -> Result<SectionLines, Error> {
-    let line = |v: glam::DVec4, index: usize| {
-        let e = E::from_vector(v)?;
-        E::line_of(e, gamma).ok_or(Error::DegenerateElement {
-            what: ElementDefect::SectionPlaneCoincides,
-            index,
-        })
-    };
+    let line =
+        |e: E, what, index| E::line_of(e, gamma).ok_or(Error::DegenerateElement { what, index });
     let lines = control
         .iter()
         .enumerate()
-        .map(|(i, v)| line(*v, i))
+        .map(|(i, v)| line(E::from_vector(*v)?, ElementDefect::SectionPlaneCoincides, i))
         .collect::<Result<Vec<_>, _>>()?;
     let frames = control
         .windows(2)
         .enumerate()
-        .map(|(i, w)| line(w[0] + w[1], i))
+        .map(|(i, w)| {
+            // Dᵢ₊₁ = −Dᵢ: the two ends of the leg are one element.
+            let f =
+                E::from_vector(w[0] + w[1]).map_err(|_| Error::CoincidentElements { index: i })?;
+            line(f, ElementDefect::SectionPlaneIsFrame, i)
+        })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(SectionLines {
         control: lines,

@@ -77,10 +77,9 @@ struct LineCoordinates {
 impl TryFrom<LineCoordinates> for Line {
     type Error = crate::Error;
     fn try_from(c: LineCoordinates) -> Result<Line, crate::Error> {
-        Line::from_plucker(c.direction, c.moment).ok_or(crate::Error::Degenerate {
-            what: crate::Undefined::Line,
-            t: 0.0,
-            u: None,
+        Line::from_plucker(c.direction, c.moment).ok_or(crate::Error::DegenerateElement {
+            what: crate::ElementDefect::NotALine,
+            index: 0,
         })
     }
 }
@@ -474,8 +473,9 @@ fn dual_pair(a: DVec3, b: DVec3) -> (DVec4, DVec4) {
     if a.length() > DEPENDENCE_TOLERANCE * b.length() {
         (a.cross(b).extend(a.length_squared()), a.extend(0.0))
     } else {
-        // Line at infinity: points (x, 0) with b·x = 0.
-        let e = b.any_orthonormal_pair();
+        // Line at infinity: points (x, 0) with b·x = 0. glam's
+        // `any_orthonormal_pair` needs a unit vector (b is only rescaled).
+        let e = b.normalize().any_orthonormal_pair();
         (e.0.extend(0.0), e.1.extend(0.0))
     }
 }
@@ -513,5 +513,24 @@ mod tests {
         let l = Line::from_planes(Plane::XY, Plane::YZ).unwrap();
         let (u, v) = l.planes();
         assert!(l.lies_in(u) && l.lies_in(v) && !u.coincides_within(v, 1e-3));
+    }
+
+    /// Regression: the planes of a line through the origin and the points
+    /// of a line at infinity, whose second Plücker vector is not a unit
+    /// vector, are correct (they used a non-normalized input of glam's
+    /// `any_orthonormal_pair`).
+    #[test]
+    fn pencils_of_lines_through_the_origin_and_at_infinity() {
+        let p = Point::from_cartesian(glam::DVec3::new(3.0, -1.0, 2.0)).unwrap();
+        let l = Line::from_points(Point::ORIGIN, p).unwrap();
+        let (u, v) = l.planes();
+        assert!(l.lies_in(u) && l.lies_in(v) && !u.coincides(v));
+        let m = Line::from_planes(
+            Plane::AT_INFINITY,
+            Plane::from_equation(2.0, 5.0, -1.0, 7.0).unwrap(),
+        )
+        .unwrap();
+        let (a, b) = m.points();
+        assert!(m.contains(a) && m.contains(b) && !a.coincides(b));
     }
 }

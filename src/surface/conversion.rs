@@ -205,18 +205,43 @@ mod tests {
         );
     }
 
+    /// Review findings: the causes are named, not reported as zero vectors.
     #[test]
-    fn equal_control_planes_name_the_undefined_generator() {
-        let p = DVec4::new(1.0, 0.0, 0.2, -1.0);
-        let u = DualBezier::new(vec![p, 2.0 * p, DVec4::new(-1.0, 0.1, 0.4, -1.0)]).unwrap();
-        let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
-        assert!(matches!(
-            u.to_tensor_product(Plane::XY, beta),
-            Err(Error::Degenerate {
-                what: crate::Undefined::Generator,
-                t: 0.0,
-                u: None
+    fn degenerate_data_name_their_cause() {
+        let z = |c: f64| Plane::from_equation(0.0, 0.0, 1.0, -c).unwrap();
+        // Tangent planes of x² + y² = z²: the plane z = 0 passes through the vertex.
+        let cone = DualBezier::new(vec![
+            DVec4::new(1.0, 0.0, -1.0, 0.0),
+            DVec4::new(0.0, 1.0, 0.0, 0.0),
+            DVec4::new(-1.0, 0.0, -1.0, 0.0),
+        ])
+        .unwrap();
+        assert_eq!(
+            cone.to_tensor_product(Plane::XY, z(1.0)),
+            Err(Error::PlaneThroughVertex {
+                plane: crate::ReferencePlane::Alpha
             })
-        ));
+        );
+        assert_eq!(
+            cone.section(Plane::XY),
+            Err(Error::PlaneThroughVertex {
+                plane: crate::ReferencePlane::Section
+            })
+        );
+        // Equal first control planes: control elements 0 and 1 coincide.
+        let p = DVec4::new(1.0, 0.0, 0.2, -1.0);
+        let u = DualBezier::new(vec![p, p, DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::Z]).unwrap();
+        assert_eq!(
+            u.to_tensor_product(Plane::XY, z(0.5)),
+            Err(Error::CoincidentElements { index: 0 })
+        );
+        assert_eq!(
+            u.section(z(0.5)),
+            Err(Error::CoincidentElements { index: 0 })
+        );
+        assert_eq!(
+            u.line_of_regression(),
+            Err(Error::CoincidentElements { index: 0 })
+        );
     }
 }

@@ -175,17 +175,22 @@ impl RationalSurface {
     /// assert_eq!(s.point(0.5, 0.5).unwrap(), DVec3::new(0.5, 0.5, 0.25)); // z = xy
     /// ```
     pub fn from_bezier_net(rows: Vec<Vec<DVec4>>) -> Result<Self, Error> {
-        let p = rows.len().checked_sub(1).ok_or(Error::TooFew {
-            what: crate::Counted::NetRows,
-            min: 2,
-            found: 0,
-        })?;
+        if rows.len() < 2 {
+            return Err(Error::TooFew {
+                what: crate::Counted::NetRows,
+                min: 2,
+                found: rows.len(),
+            });
+        }
         let first = rows.first().map_or(0, Vec::len);
-        let q = first.checked_sub(1).ok_or(Error::TooFew {
-            what: crate::Counted::NetColumns,
-            min: 2,
-            found: 0,
-        })?;
+        if first < 2 {
+            return Err(Error::TooFew {
+                what: crate::Counted::NetColumns,
+                min: 2,
+                found: first,
+            });
+        }
+        let (p, q) = (rows.len() - 1, first - 1);
         Self::new(KnotVector::bezier(p)?, KnotVector::bezier(q)?, rows)
     }
 
@@ -584,7 +589,7 @@ mod tests {
         ));
         assert!(matches!(
             RationalSurface::from_bezier_net(vec![vec![DVec4::W; 2]]),
-            Err(Error::Degree { .. })
+            Err(Error::TooFew { found: 1, .. })
         ));
         assert!(matches!(
             RationalSurface::from_bezier_net(vec![vec![DVec4::W; 2]; crate::MAX_DEGREE + 2]),

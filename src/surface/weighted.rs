@@ -432,7 +432,7 @@ mod tests {
         ));
         assert!(matches!(
             RationalSurface::from_weighted_bezier(&points[..1], &weights[..1]),
-            Err(Error::Degree { .. })
+            Err(Error::TooFew { found: 1, .. })
         ));
         assert!(matches!(
             RationalSurface::from_weighted_bezier(&ragged, &weights),
