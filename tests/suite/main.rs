@@ -9,7 +9,9 @@
 //! * `developable`: dual curves as developables — frames, classification,
 //!   line of regression, sections, convexity, continuity, the conversion to
 //!   tensor-product surfaces, and their error paths;
-//! * `surface`: rational surfaces (tessellation, grids);
+//! * `surface`: rational surfaces (tessellation, grids; transposing, the
+//!   Cartesian form, edge contact and the developability test on converted
+//!   developables);
 //! * `design`: the design constructions of the paper (§2, §3, §5);
 //! * `serde` (feature `serde`): JSON round trips and validation.
 //!

@@ -1,6 +1,9 @@
 //! With the `serde` feature: the public geometric types survive a JSON
 //! round trip, and deserialization validates like the constructors do
-//! (zero vectors, bad knots, wrong counts, singular matrices are rejected).
+//! (zero vectors, bad knots, wrong counts, singular matrices are rejected);
+//! `forms`: the curves' serialized form — `{"degree", "knots", "control"}`,
+//! the example file `examples/data/serialized_bspline.json` exactly as the
+//! library writes it, and a Bézier curve's optional but checked degree.
 
 use developable::{
     DualBSpline, DualBezier, KnotVector, Line, Plane, Point, Projectivity, RationalCurve,
@@ -85,4 +88,170 @@ fn surfaces_round_trip() {
         )
         .is_err()
     );
+}
+
+/// The serialized forms of the curves: the example file is exactly what
+/// the library writes, and a Bézier curve is `{"degree": m, "control":
+/// [...]}` with the degree checked on reading.
+mod forms {
+    use developable::prelude::*;
+    use glam::DVec4;
+    use proptest::prelude::*;
+    use serde_json::{Value, json};
+
+    use crate::support::*;
+
+    /// The example input of the `convert` example, "written by the library".
+    const EXAMPLE: &str = include_str!("../../examples/data/serialized_bspline.json");
+
+    /// The keys of a JSON object, sorted.
+    fn keys(v: &Value) -> Vec<&str> {
+        let mut k: Vec<&str> = v
+            .as_object()
+            .expect("an object")
+            .keys()
+            .map(String::as_str)
+            .collect();
+        k.sort_unstable();
+        k
+    }
+
+    /// The control vectors as JSON arrays [x, y, z, w] of floats.
+    fn control_json(control: &[DVec4]) -> Value {
+        Value::Array(control.iter().map(|v| json!(v.to_array())).collect())
+    }
+
+    #[test]
+    fn the_example_bspline_is_the_library_form() {
+        let file: Value = serde_json::from_str(EXAMPLE).expect("the example file is JSON");
+        let field = &file["developable"];
+        let curve: DualBSpline =
+            serde_json::from_value(field.clone()).expect("the field is a valid DualBSpline");
+        // What the library writes for that curve is the field itself: the
+        // same keys and the same numbers (floats as floats, the degree as
+        // an integer).
+        assert_eq!(&serde_json::to_value(&curve).unwrap(), field);
+        assert_eq!(keys(field), ["control", "degree", "knots"]);
+        // The curve the field describes, and a text round trip.
+        assert_eq!(curve.degree(), 3);
+        assert_eq!(
+            curve.knots().knots(),
+            &[0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0]
+        );
+        assert_eq!(curve.control_vectors().len(), 5);
+        assert_eq!(
+            curve.control_vectors()[3],
+            DVec4::new(-0.3, -1.0, 0.5, -1.2)
+        );
+        let text = serde_json::to_string(&curve).unwrap();
+        assert_eq!(serde_json::from_str::<DualBSpline>(&text).unwrap(), curve);
+        // Another degree for the same knots and vectors is rejected (the
+        // knot count then asks for another number of control vectors), and
+        // so is the field read as a Bézier curve (5 vectors, degree 3).
+        for wrong in [1, 2, 4, 7] {
+            let mut bad = field.clone();
+            bad["degree"] = json!(wrong);
+            assert!(
+                serde_json::from_value::<DualBSpline>(bad).is_err(),
+                "degree {wrong} accepted"
+            );
+        }
+        assert!(serde_json::from_value::<DualBezier>(field.clone()).is_err());
+    }
+
+    #[test]
+    fn a_dual_bezier_is_its_degree_and_control_vectors() {
+        let control = vec![
+            DVec4::new(1.0, 0.0, 0.2, -1.0),
+            DVec4::new(0.3, 1.0, 0.0, -1.0),
+            DVec4::new(-1.0, 0.1, 0.4, -1.0),
+            DVec4::new(-0.3, -1.0, 0.5, -1.2),
+        ];
+        let u = DualBezier::new(control).unwrap();
+        let v = serde_json::to_value(&u).unwrap();
+        assert_eq!(
+            v,
+            json!({
+                "degree": 3,
+                "control": [
+                    [1.0, 0.0, 0.2, -1.0],
+                    [0.3, 1.0, 0.0, -1.0],
+                    [-1.0, 0.1, 0.4, -1.0],
+                    [-0.3, -1.0, 0.5, -1.2]
+                ]
+            })
+        );
+        assert_eq!(serde_json::from_value::<DualBezier>(v.clone()).unwrap(), u);
+        // The degree is optional on input …
+        let mut bare = v.clone();
+        bare.as_object_mut().unwrap().remove("degree");
+        assert_eq!(serde_json::from_value::<DualBezier>(bare).unwrap(), u);
+        // … and, when given, must be the number of vectors − 1.
+        for wrong in [
+            json!(0),
+            json!(1),
+            json!(2),
+            json!(4),
+            json!(5),
+            json!(u64::MAX),
+            json!(-1),
+            json!(3.5),
+            json!("3"),
+        ] {
+            let mut bad = v.clone();
+            bad["degree"] = wrong.clone();
+            assert!(
+                serde_json::from_value::<DualBezier>(bad).is_err(),
+                "degree {wrong} accepted"
+            );
+        }
+    }
+
+    fn check_bezier_form<E: Element>(c: &RationalBezier<E>) -> Result<(), TestCaseError> {
+        let v = serde_json::to_value(c).map_err(fail)?;
+        prop_assert_eq!(keys(&v), ["control", "degree"]);
+        prop_assert_eq!(&v["degree"], &json!(c.degree()));
+        prop_assert_eq!(&v["control"], &control_json(c.control_vectors()));
+        let back: RationalBezier<E> = serde_json::from_value(v.clone()).map_err(fail)?;
+        prop_assert_eq!(&back, c);
+        let mut bad = v;
+        bad["degree"] = json!(c.degree() + 1);
+        prop_assert!(serde_json::from_value::<RationalBezier<E>>(bad).is_err());
+        Ok(())
+    }
+
+    fn check_bspline_form<E: Element>(c: &RationalBSpline<E>) -> Result<(), TestCaseError> {
+        let v = serde_json::to_value(c).map_err(fail)?;
+        prop_assert_eq!(keys(&v), ["control", "degree", "knots"]);
+        prop_assert_eq!(&v["degree"], &json!(c.degree()));
+        prop_assert_eq!(&v["knots"], &json!(c.knots().knots()));
+        prop_assert_eq!(&v["control"], &control_json(c.control_vectors()));
+        let back: RationalBSpline<E> = serde_json::from_value(v.clone()).map_err(fail)?;
+        prop_assert_eq!(&back, c);
+        // One more control vector than the knots allow.
+        let mut bad = v;
+        bad["control"]
+            .as_array_mut()
+            .unwrap()
+            .push(json!([1.0, 0.0, 0.0, 1.0]));
+        prop_assert!(serde_json::from_value::<RationalBSpline<E>>(bad).is_err());
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(config(CASES))]
+
+        #[test]
+        fn curves_serialize_as_degree_knots_and_control(
+            a in bezier::<Plane>(),
+            b in bezier::<Point>(),
+            c in bspline::<Plane>(),
+            d in bspline::<Point>(),
+        ) {
+            check_bezier_form(&a)?;
+            check_bezier_form(&b)?;
+            check_bspline_form(&c)?;
+            check_bspline_form(&d)?;
+        }
+    }
 }

@@ -12,6 +12,10 @@
 //! * `derivatives`: derivatives against central finite differences, and the
 //!   de Casteljau / de Boor levels (penultimate step spans the tangent /
 //!   generator);
+//! * `aliases`: the point-curve and plane-curve names of the generic
+//!   tangent and osculant (`tangent_line`, `osculating_plane`,
+//!   `generator`, `regression_point`) return exactly what the generic
+//!   methods return;
 //! * `frames`: frame elements ↔ weights round trips;
 //! * `invariance`: projective invariance (map then evaluate = evaluate then
 //!   map);
@@ -32,6 +36,7 @@
 //! Each group of properties ends with negative controls where a check could
 //! pass vacuously: the checks above can fail.
 
+mod aliases;
 mod arbitrary_input;
 mod basis;
 mod conics;

@@ -10,12 +10,22 @@
 //!   developables (developable, on the tangent planes, bounded by the
 //!   reference planes, generators as u-lines, row ratio, projective maps,
 //!   per-span conversion);
+//! * `cuspidal`: `cuspidal_intervals` of such random developables against
+//!   an independent Cartesian oracle (the point of regression between the
+//!   generator's points on α and β), and its agreement with the
+//!   conversion's `CuspidalEdge` error;
 //! * `fixtures`: analytic developables — the tangent surface of the twisted
 //!   cubic, right circular cones and cylinders (classification, line of
 //!   regression, exact conversion), a cylinder perturbed by 1e-9;
 //! * `joins_and_frames`: G¹ joins (`g1_continuation`), G² by splitting,
 //!   `geometric_continuity`, the two-view helper, default frame planes and
 //!   the convexity criterion;
+//! * `one_span`: a dual Bézier curve and the one-span dual B-spline
+//!   `from_bezier` give the same sections, line of regression, cuspidal
+//!   intervals and conversion, bit for bit;
+//! * `point_curves`: the developables of random curves of points — the
+//!   projecting cone from a point and the osculating developable — against
+//!   the curve's tangent lines, osculating planes and points;
 //! * `robustness`: every error path of the developable API (degree,
 //!   reference planes, generator jumps, ratios, frames) and extreme sizes.
 //!
@@ -26,8 +36,11 @@
 //! away.
 
 mod conversion;
+mod cuspidal;
 mod fixtures;
 mod joins_and_frames;
+mod one_span;
+mod point_curves;
 mod properties;
 mod robustness;
 
