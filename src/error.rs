@@ -189,7 +189,12 @@ pub enum Error {
     /// The data of the two-view construction ([`two_view_traces`](crate::two_view_traces))
     /// do not determine a tangent plane.
     TwoView(TwoViewDefect),
-    /// The two reference planes α and β of a conversion coincide.
+    /// The end data of a direct (2, 1) patch
+    /// ([`direct_patch`](crate::direct_patch)) determine no developable
+    /// patch between the end generators and between α and β.
+    DirectPatch(DirectPatchDefect),
+    /// The two reference planes α and β of a conversion (or of a direct
+    /// patch) coincide.
     CoincidentReferencePlanes,
     /// A reference or section plane contains the generator at t, so its
     /// row of the tensor-product net (its section curve) has a base point
@@ -394,6 +399,69 @@ pub enum TwoViewDefect {
     TangentPlaneIsReference(ReferencePlane),
 }
 
+/// Why the data of [`direct_patch`](crate::direct_patch) fail. `end` is 0
+/// for the data (g₀, τ₀) at t = 0 and 1 for (g₁, τ₁) at t = 1; the numbers
+/// are the scale-free measures that were tested (see the function's docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum DirectPatchDefect {
+    /// The end generator does not lie in its tangent plane: the largest
+    /// scale-free incidence |τ·X|/(‖τ‖‖X‖) of two points X of the line.
+    GeneratorOffTangentPlane {
+        /// Which end.
+        end: usize,
+        /// The incidence measure (above the tolerance).
+        incidence: f64,
+    },
+    /// The end generator lies in a reference plane (it has no point there).
+    GeneratorInReference {
+        /// Which end.
+        end: usize,
+        /// Which plane.
+        plane: ReferencePlane,
+    },
+    /// The end generator is parallel to a reference plane: it meets it at
+    /// infinity, so that boundary would pass through infinity.
+    GeneratorParallelToReference {
+        /// Which end.
+        end: usize,
+        /// Which plane.
+        plane: ReferencePlane,
+    },
+    /// The end generator meets the line a = α ∩ β: its points in α and β
+    /// coincide, and no conic through that point of a can touch a.
+    GeneratorMeetsAxis {
+        /// Which end.
+        end: usize,
+        /// The scale-free incidence of its point in α with β.
+        incidence: f64,
+    },
+    /// The Bézier points of the boundary in a reference plane are
+    /// collinear, so they span no conic segment: a tangent plane contains
+    /// the other end's point in that plane (both generators in τ₀ or τ₁,
+    /// τ₀ = τ₁, the generators meeting in the plane, or τ₀ ∩ τ₁ lying in it).
+    NoConicSegment {
+        /// Which plane.
+        plane: ReferencePlane,
+        /// The scale-free dependence ‖A₀∧A₁∧A₂‖/(‖A₀‖‖A₁‖‖A₂‖) of the three points.
+        dependence: f64,
+    },
+    /// The end tangents in α meet on a = α ∩ β (for parallel α, β: they are
+    /// parallel), so no conic segment between them touches a.
+    EndTangentsMeetOnAxis {
+        /// The scale-free incidence of τ₀ ∩ τ₁ ∩ α with β.
+        incidence: f64,
+    },
+    /// The quadratic E₁₂c² + E₀₂c + E₀₁ = 0 for the Möbius factor of the β
+    /// row has no positive root: the conics in α and β touch a on opposite
+    /// sides, so no patch between the end generators is developable.
+    NoPositiveRoot {
+        /// The two roots (their common real part if rounding makes them
+        /// complex; ±∞ for a vanishing leading coefficient).
+        roots: [f64; 2],
+    },
+}
+
 /// Which numeric argument of [`Error::InvalidArgument`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -515,6 +583,41 @@ impl fmt::Display for TwoViewDefect {
     }
 }
 
+impl fmt::Display for DirectPatchDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DirectPatchDefect::GeneratorOffTangentPlane { end, incidence } => write!(
+                f,
+                "generator g{end} does not lie in its tangent plane (incidence {incidence:e})"
+            ),
+            DirectPatchDefect::GeneratorInReference { end, plane } => {
+                write!(f, "generator g{end} lies in {plane}")
+            }
+            DirectPatchDefect::GeneratorParallelToReference { end, plane } => write!(
+                f,
+                "generator g{end} is parallel to {plane} (the boundary would pass through infinity)"
+            ),
+            DirectPatchDefect::GeneratorMeetsAxis { end, incidence } => write!(
+                f,
+                "generator g{end} meets the line α ∩ β (incidence {incidence:e}): no conic touching it"
+            ),
+            DirectPatchDefect::NoConicSegment { plane, dependence } => write!(
+                f,
+                "the Bézier points in {plane} are collinear (dependence {dependence:e}): no conic segment"
+            ),
+            DirectPatchDefect::EndTangentsMeetOnAxis { incidence } => write!(
+                f,
+                "the end tangents in α meet on α ∩ β (parallel for parallel planes; incidence {incidence:e}): no conic touches it"
+            ),
+            DirectPatchDefect::NoPositiveRoot { roots } => write!(
+                f,
+                "no positive Möbius factor (roots {}, {}): the boundary conics touch α ∩ β on opposite sides",
+                roots[0], roots[1]
+            ),
+        }
+    }
+}
+
 impl fmt::Display for Argument {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
@@ -612,6 +715,7 @@ impl fmt::Display for Error {
                 write!(f, "element {index} is degenerate: {what}")
             }
             Error::TwoView(defect) => write!(f, "two-view construction: {defect}"),
+            Error::DirectPatch(defect) => write!(f, "direct (2, 1) patch: {defect}"),
             Error::CoincidentReferencePlanes => write!(f, "the reference planes coincide"),
             Error::ReferenceContainsGenerator { t, plane } => write!(
                 f,

@@ -91,14 +91,15 @@ pub use curve::{
     KnotVector, Level, MAX_DEGREE, PointCurve, RationalBSpline, RationalBezier, RationalCurve,
     bernstein, geometric_continuity,
 };
+pub use design::{HermiteEnd, direct_patch};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
     Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
     default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
-    Argument, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane, TwoViewDefect,
-    Undefined,
+    Argument, Counted, DirectPatchDefect, ElementDefect, Error, Index, Parameter, ReferencePlane,
+    TwoViewDefect, Undefined,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
@@ -122,9 +123,9 @@ pub use surface::{
 pub mod prelude {
     pub use crate::{
         BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
-        DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, KnotVector, Line, Mesh,
-        Orientation, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity,
-        RationalBSpline, RationalBezier, RationalCurve, RationalSurface, developability_defect,
-        geometric_continuity, orient_planes, wedge,
+        DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, HermiteEnd, KnotVector, Line,
+        Mesh, Orientation, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables,
+        Projectivity, RationalBSpline, RationalBezier, RationalCurve, RationalSurface,
+        developability_defect, direct_patch, geometric_continuity, orient_planes, wedge,
     };
 }
