@@ -214,6 +214,27 @@ pub enum Error {
         /// Which plane.
         plane: ReferencePlane,
     },
+    /// The two trim curves T₀ and T₁ of a trimmed patch meet at t
+    /// (u₀(t) = u₁(t)): the generator segment between them has length zero.
+    TrimCurvesMeet {
+        /// The first such parameter.
+        t: f64,
+    },
+    /// A trim curve of a trimmed patch passes through infinity at t (its
+    /// weight vanishes there).
+    TrimCurveAtInfinity {
+        /// The first such parameter.
+        t: f64,
+        /// Which trim curve.
+        curve: TrimCurve,
+    },
+    /// The weights of the two trim curves have opposite signs, so the
+    /// generator segment between them passes through infinity (the surface's
+    /// weight vanishes between u₀(t) and u₁(t)).
+    TrimSegmentAtInfinity {
+        /// A parameter where it does.
+        t: f64,
+    },
     /// The patch between α and β contains part of the line of regression
     /// (the cuspidal edge, where the surface folds back on itself) for
     /// t ∈ [start, end] (the first such interval). Converting such a patch
@@ -335,6 +356,24 @@ pub enum ReferencePlane {
     Beta,
     /// The plane of a planar section.
     Section,
+}
+
+/// Which trim curve of a trimmed patch ([`Error::TrimCurveAtInfinity`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrimCurve {
+    /// T₀, the image of u₀ (row v = 0 of the trimmed patch).
+    Lower,
+    /// T₁, the image of u₁ (row v = 1).
+    Upper,
+}
+
+impl fmt::Display for TrimCurve {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            TrimCurve::Lower => "trim curve T₀",
+            TrimCurve::Upper => "trim curve T₁",
+        })
+    }
 }
 
 /// What [`Error::Degenerate`] could not form.
@@ -624,6 +663,17 @@ impl fmt::Display for Error {
             Error::PatchAtInfinity { t, plane } => {
                 write!(f, "the section with {plane} reaches infinity at t = {t}")
             }
+            Error::TrimCurvesMeet { t } => write!(
+                f,
+                "the trim curves meet at t = {t} (u₀(t) = u₁(t): a generator segment of length zero)"
+            ),
+            Error::TrimCurveAtInfinity { t, curve } => {
+                write!(f, "{curve} passes through infinity at t = {t}")
+            }
+            Error::TrimSegmentAtInfinity { t } => write!(
+                f,
+                "the generator segment between the trim curves passes through infinity at t = {t} (their weights have opposite signs)"
+            ),
             Error::CuspidalEdge { start, end } => write!(
                 f,
                 "the patch contains the line of regression (a cuspidal edge) for t in [{start}, {end}]"

@@ -91,14 +91,18 @@ pub use curve::{
     KnotVector, Level, MAX_DEGREE, PointCurve, RationalBSpline, RationalBezier, RationalCurve,
     bernstein, geometric_continuity,
 };
+pub use design::{
+    BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch, ScalarBezier,
+    to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
+};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
     Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
     default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
-    Argument, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane, TwoViewDefect,
-    Undefined,
+    Argument, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane, TrimCurve,
+    TwoViewDefect, Undefined,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
@@ -124,7 +128,8 @@ pub mod prelude {
         BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
         DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, KnotVector, Line, Mesh,
         Orientation, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity,
-        RationalBSpline, RationalBezier, RationalCurve, RationalSurface, developability_defect,
-        geometric_continuity, orient_planes, wedge,
+        RationalBSpline, RationalBezier, RationalCurve, RationalSurface, ReducedPatch,
+        ScalarBezier, developability_defect, geometric_continuity, orient_planes,
+        to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch, wedge,
     };
 }

@@ -7,3 +7,12 @@
 //! surface) and nothing uses it.
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+mod reduce;
+mod trim;
+
+pub use reduce::{
+    BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,
+    to_tensor_product_reduced, to_tensor_product_reduced_with,
+};
+pub use trim::{ScalarBezier, trimmed_patch};

@@ -175,7 +175,7 @@ pub(crate) fn convert<C: CurveForm<Element = Plane>>(
 /// The parameter intervals where the line of regression lies inside the
 /// patch between α and β (see [`cuspidal_intervals`]), from the rows'
 /// Bézier pieces.
-fn cuspidal_in<C: CurveForm<Element = Plane>>(
+pub(crate) fn cuspidal_in<C: CurveForm<Element = Plane>>(
     curve: &C,
     alpha: Plane,
     beta: Plane,

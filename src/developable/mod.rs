@@ -24,7 +24,9 @@ mod section;
 mod svd;
 
 pub(crate) use classify::classify;
+pub(crate) use conversion::cuspidal_in;
 pub(crate) use convexity::convexity_criterion;
+pub(crate) use products::{Piece, common_factor, section_vectors};
 
 pub use classify::{CLASSIFICATION_TOLERANCE, Classification, DevelopableKind};
 pub use conversion::Conversion;
