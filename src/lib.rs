@@ -92,13 +92,17 @@ pub use curve::{
     bernstein, geometric_continuity,
 };
 pub use design::{HermiteEnd, direct_patch};
+pub use design::{
+    BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch, ScalarBezier,
+    to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
+};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
     Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
     default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
-    Argument, Counted, DirectPatchDefect, ElementDefect, Error, Index, Parameter, ReferencePlane,
+    Argument, Counted, DirectPatchDefect, ElementDefect, Error, Index, Parameter, ReferencePlane, TrimCurve,
     TwoViewDefect, Undefined,
 };
 pub use projective::{
@@ -125,6 +129,6 @@ pub use surface::{
 pub mod prelude {
     pub use crate::{
         BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
-        DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, HermiteEnd, KnotVector, Line, Mesh, Orientation, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier, RationalCurve, RationalSurface, ToTensorProduct, developability_defect, direct_patch, geometric_continuity, orient_planes, wedge,
+        DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, HermiteEnd, KnotVector, Line, Mesh, Orientation, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier, RationalCurve, RationalSurface, ReducedPatch, ScalarBezier, ToTensorProduct, developability_defect, direct_patch, geometric_continuity, orient_planes, to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch, wedge,
     };
 }

@@ -11,3 +11,10 @@
 mod direct;
 
 pub use direct::{HermiteEnd, direct_patch};
+mod reduce;
+mod trim;
+pub use reduce::{
+    BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,
+    to_tensor_product_reduced, to_tensor_product_reduced_with,
+};
+pub use trim::{ScalarBezier, trimmed_patch};
