@@ -266,6 +266,15 @@ pub enum Error {
         /// Intervals in u.
         nu: usize,
     },
+    /// Two conic segments do not bound a developable of class 3
+    /// ([`cubic_developable_through_conics`](crate::cubic_developable_through_conics),
+    /// §5, eq. 14–16): the named condition fails by the given scale-free size.
+    ConicPair {
+        /// The condition that fails.
+        condition: ConicCondition,
+        /// Its scale-free size (see [`ConicCondition`] for each measure).
+        size: f64,
+    },
 }
 
 /// Where a bad vector sits: in a list, or in a surface's control net.
@@ -315,6 +324,8 @@ pub enum Counted {
     IntervalsT,
     /// Intervals of a tessellation in u.
     IntervalsU,
+    /// Arguments of a blossom (one per degree).
+    BlossomArguments,
 }
 
 /// Which parameter of [`Error::ParameterOutOfDomain`].
@@ -361,6 +372,9 @@ pub enum Undefined {
     TangentPlane,
     /// A line from Plücker coordinates (zero, non-finite or off the Klein quadric).
     Line,
+    /// The conic of a class-3 developable in one of its tangent planes (the
+    /// developable is a cone or a cylinder there: the conic shrinks to a point).
+    TangentPlaneConic,
 }
 
 /// What [`Error::DegenerateElement`] found wrong with an input element.
@@ -406,6 +420,103 @@ pub enum Argument {
     Tolerance,
     /// A model size (positive and finite).
     Size,
+    /// An argument of a blossom (finite).
+    BlossomArgument,
+}
+
+/// Which condition of the cubic developable through two conics
+/// ([`Error::ConicPair`], §5 eq. 14–16) fails, with the measure reported
+/// as its size. Conic 1 has control points A₀, A₁, A₂ in the plane π₁,
+/// conic 2 has C₀, C₁, C₂ in π₂; all measures are scale-free (each
+/// homogeneous vector divided by its norm).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ConicCondition {
+    /// The control points of conic 1 are collinear (size: ‖Â₀∧Â₁∧Â₂‖).
+    FirstConicDegenerate,
+    /// The control points of conic 2 are collinear (size: ‖Ĉ₀∧Ĉ₁∧Ĉ₂‖).
+    SecondConicDegenerate,
+    /// The two conics lie in one plane (size: the projective distance of π₁ and π₂).
+    SamePlane,
+    /// A₀, C₀, A₁, C₁ are not coplanar, so they span no osculating plane of
+    /// the line of regression at B₀ (size: |det[Â₀, Ĉ₀, Â₁, Ĉ₁]|).
+    FirstOsculatingPlane,
+    /// A₁, C₁, A₂, C₂ are not coplanar (osculating plane at B₃; size:
+    /// |det[Â₁, Ĉ₁, Â₂, Ĉ₂]|).
+    LastOsculatingPlane,
+    /// Aᵢ and Cᵢ coincide for the index given (no edge line BᵢBᵢ₊₁; size:
+    /// their projective distance).
+    CoincidentControlPoints(usize),
+    /// The edge lines through A₀C₀, A₁C₁ (index 0) or A₁C₁, A₂C₂ (index 1)
+    /// coincide, so B₁ (B₂) is undefined (size: the scale-free norm of the
+    /// computed intersection).
+    EdgesCoincide(usize),
+    /// The cross ratio of eq. 15 is degenerate, 0, 1 or ∞ (size: the
+    /// smallest coordinate of A₁, C₁ on the edge B₁B₂, or the cross ratio):
+    /// a point Aᵢ or Cᵢ at a vertex Bᵢ (a conic in an end plane of the
+    /// patch), or Aᵢ = Cᵢ (the quadratic-cone case).
+    CrossRatio,
+    /// The line π₁ ∩ π₂ does not touch conic 1: the weight condition (size:
+    /// the relative discriminant (f₁² − f₀f₂)/(f₁² + |f₀f₂|), fᵢ = π₂·Aᵢ;
+    /// a middle weight off by a factor ω gives (ω² − 1)/(ω² + 1)).
+    FirstTangency,
+    /// The line π₁ ∩ π₂ does not touch conic 2 (the weight condition; size
+    /// as for [`ConicCondition::FirstTangency`] with the roles swapped).
+    SecondTangency,
+    /// The weight adjustment is impossible for the conic given (0: conic 1,
+    /// 1: conic 2): the line π₁ ∩ π₂ separates its end points or passes
+    /// through its middle control point (size: the tangency defect).
+    WeightAdjustment(usize),
+    /// The two segments lie on opposite arcs of the developable (their
+    /// generators run over complementary parameter intervals of the line
+    /// of regression; size: the Möbius factor, negative).
+    OppositeArcs,
+}
+
+impl fmt::Display for ConicCondition {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ConicCondition::FirstConicDegenerate => {
+                f.write_str("the control points of the first conic are collinear")
+            }
+            ConicCondition::SecondConicDegenerate => {
+                f.write_str("the control points of the second conic are collinear")
+            }
+            ConicCondition::SamePlane => f.write_str("the two conics lie in one plane"),
+            ConicCondition::FirstOsculatingPlane => {
+                f.write_str("A₀, C₀, A₁, C₁ are not coplanar (no osculating plane at B₀)")
+            }
+            ConicCondition::LastOsculatingPlane => {
+                f.write_str("A₁, C₁, A₂, C₂ are not coplanar (no osculating plane at B₃)")
+            }
+            ConicCondition::CoincidentControlPoints(i) => {
+                write!(
+                    f,
+                    "A{i} and C{i} coincide (no edge of the regression polygon)"
+                )
+            }
+            ConicCondition::EdgesCoincide(i) => {
+                write!(f, "the edge lines meeting in B{} coincide", i + 1)
+            }
+            ConicCondition::CrossRatio => {
+                f.write_str("the cross ratio of eq. 15 is degenerate (0, 1 or ∞)")
+            }
+            ConicCondition::FirstTangency => {
+                f.write_str("the line of the two planes does not touch the first conic (weights)")
+            }
+            ConicCondition::SecondTangency => {
+                f.write_str("the line of the two planes does not touch the second conic (weights)")
+            }
+            ConicCondition::WeightAdjustment(i) => write!(
+                f,
+                "no middle weight makes conic {} touch the line of the two planes",
+                i + 1
+            ),
+            ConicCondition::OppositeArcs => {
+                f.write_str("the two segments lie on opposite arcs of the developable")
+            }
+        }
+    }
 }
 
 impl fmt::Display for Index {
@@ -434,6 +545,7 @@ impl fmt::Display for Counted {
             Counted::EdgeSamples => "samples along the edge",
             Counted::IntervalsT => "tessellation intervals in t",
             Counted::IntervalsU => "tessellation intervals in u",
+            Counted::BlossomArguments => "blossom arguments (one per degree)",
         })
     }
 }
@@ -474,6 +586,9 @@ impl fmt::Display for Undefined {
             Undefined::Torsion => "torsion (no osculating plane, or an overflow)",
             Undefined::TangentPlane => "tangent plane (S_t × S_u vanishes)",
             Undefined::Line => "line (zero, non-finite or off the Klein quadric)",
+            Undefined::TangentPlaneConic => {
+                "conic in the tangent plane (its control points are collinear: a cone or cylinder)"
+            }
         })
     }
 }
@@ -522,6 +637,7 @@ impl fmt::Display for Argument {
             Argument::ContinuationRatio => "continuation ratio (must be positive and finite)",
             Argument::Tolerance => "tolerance (must be non-negative and finite)",
             Argument::Size => "model size (must be positive and finite)",
+            Argument::BlossomArgument => "blossom argument (must be finite)",
         })
     }
 }
@@ -644,6 +760,10 @@ impl fmt::Display for Error {
                 f,
                 "the domains [{}, {}] and [{}, {}] differ",
                 first.0, first.1, second.0, second.1
+            ),
+            Error::ConicPair { condition, size } => write!(
+                f,
+                "no cubic developable through the two conics: {condition} (size {size:e})"
             ),
             Error::MeshTooLarge { nt, nu } => {
                 write!(f, "a tessellation with {nt} × {nu} intervals is too large")

@@ -91,14 +91,18 @@ pub use curve::{
     KnotVector, Level, MAX_DEGREE, PointCurve, RationalBSpline, RationalBezier, RationalCurve,
     bernstein, geometric_continuity,
 };
+pub use design::{
+    ConicJoin, CubicThroughConics, SECTION_BLOSSOM_MAX_DEGREE, WeightAdjustment,
+    cubic_developable_through_conics, section_blossom, tangent_plane_conic,
+};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
     Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
     default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
-    Argument, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane, TwoViewDefect,
-    Undefined,
+    Argument, ConicCondition, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane,
+    TwoViewDefect, Undefined,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,

@@ -248,13 +248,13 @@ impl<E: Element> RationalBezier<E> {
         }
         let m = self.degree();
         let control = (0..=m)
-            .map(|i| self.blossom(|r| if r <= m - i { a } else { b }))
+            .map(|i| self.blossom_with(|r| if r <= m - i { a } else { b }))
             .collect();
         Self::new(control)
     }
 
     /// The blossom (polar form) `b(x₁, …, x_m)`, xᵣ = `arg(r)`.
-    pub(crate) fn blossom(&self, arg: impl Fn(usize) -> f64) -> DVec4 {
+    pub(crate) fn blossom_with(&self, arg: impl Fn(usize) -> f64) -> DVec4 {
         let n = self.control.len();
         with_copy(&self.control, |pts| {
             de_casteljau_steps(pts, n - 1, arg);
@@ -363,7 +363,7 @@ impl<E: Element> RationalCurve for RationalBezier<E> {
     #[inline]
     fn eval_homogeneous(&self, t: f64) -> Result<DVec4, Error> {
         check_unit(t)?;
-        let v = self.blossom(|_| t);
+        let v = self.blossom_with(|_| t);
         super::check_finite_values(&[v])?;
         Ok(v)
     }

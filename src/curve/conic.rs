@@ -92,7 +92,7 @@ impl<E: Element> RationalBezier<E> {
         let m = self.degree();
         let end = t + 0.5;
         let piece = (0..=m)
-            .map(|i| self.blossom(|r| if r <= m - i { t } else { end }))
+            .map(|i| self.blossom_with(|r| if r <= m - i { t } else { end }))
             .collect();
         RationalBezier::new(piece)?.osculating_conic_at_start()
     }

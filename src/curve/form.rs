@@ -56,6 +56,41 @@ pub trait CurveForm: RationalCurve + Clone + sealed::Sealed {
     /// ```
     fn assemble<F: Element>(knots: KnotVector, control: Vec<DVec4>)
     -> Result<Self::With<F>, Error>;
+
+    /// The blossom (polar form) `b(x₁, …, x_m)` of the curve (Remark 5.2):
+    /// symmetric, affine in each argument, the curve on the diagonal, and
+    /// the control vectors at the knots,
+    ///
+    /// ```text
+    /// b(t, …, t) = C(t),   Bᵢ = b(0^{m−i}, 1^i) (Bézier),   Dᵢ = b(u_{i+1}, …, u_{i+m}) (B-spline)
+    /// ```
+    ///
+    /// computed by de Casteljau's / de Boor's algorithm with the argument
+    /// xᵣ in step r. A B-spline has one polynomial per span: this is the
+    /// blossom of the piece on the span that contains the midpoint
+    /// (min xᵣ + max xᵣ)/2 of the arguments, clamped to the domain (at an
+    /// interior knot the span to its right, at the end the last span: the
+    /// span evaluation uses, so the diagonal is the curve). For consecutive
+    /// knots that span lies in the support of Dᵢ. To pick the span, use
+    /// [`RationalBSpline::piece_blossom`](crate::RationalBSpline::piece_blossom).
+    /// Any finite arguments are allowed (the piece's polynomial is
+    /// continued). Errors: not exactly m arguments ([`Error::Count`] of
+    /// [`Counted::BlossomArguments`](crate::Counted::BlossomArguments)), a
+    /// non-finite argument ([`Error::InvalidArgument`]), an overflowing
+    /// value ([`Error::NonFinite`]).
+    ///
+    /// ```
+    /// use developable::prelude::*;
+    /// use glam::DVec4;
+    /// let c = BezierCurve::new(vec![DVec4::W, DVec4::new(1.0, 0.0, 0.0, 1.0),
+    ///     DVec4::new(1.0, 2.0, 0.0, 2.0)]).unwrap();
+    /// // Symmetric, the curve on the diagonal, the Bézier points at (0…0, 1…1).
+    /// assert_eq!(c.blossom(&[0.2, 0.7]).unwrap(), c.blossom(&[0.7, 0.2]).unwrap());
+    /// assert_eq!(c.blossom(&[0.4, 0.4]).unwrap(), c.eval_homogeneous(0.4).unwrap());
+    /// assert_eq!(c.blossom(&[0.0, 1.0]).unwrap(), c.control_vectors()[1]);
+    /// assert!(c.blossom(&[0.5]).is_err());
+    /// ```
+    fn blossom(&self, args: &[f64]) -> Result<DVec4, Error>;
 }
 
 impl<E: Element> CurveForm for RationalBezier<E> {
@@ -79,6 +114,10 @@ impl<E: Element> CurveForm for RationalBezier<E> {
         }
         RationalBezier::new(control)
     }
+
+    fn blossom(&self, args: &[f64]) -> Result<DVec4, Error> {
+        super::blossom::bezier_blossom(self.control_vectors(), args)
+    }
 }
 
 impl<E: Element> CurveForm for RationalBSpline<E> {
@@ -93,5 +132,9 @@ impl<E: Element> CurveForm for RationalBSpline<E> {
         control: Vec<DVec4>,
     ) -> Result<RationalBSpline<F>, Error> {
         RationalBSpline::new(knots, control)
+    }
+
+    fn blossom(&self, args: &[f64]) -> Result<DVec4, Error> {
+        super::blossom::bspline_blossom(self, args)
     }
 }

@@ -10,6 +10,7 @@
 
 mod approx_eq;
 mod bezier;
+mod blossom;
 mod bspline;
 mod conic;
 mod continuity;
@@ -30,6 +31,9 @@ pub use knots::KnotVector;
 pub use point_curve::PointCurve;
 pub use rational_curve::RationalCurve;
 
+pub(crate) use blossom::{
+    check_arguments as check_blossom_arguments, penultimate_polar, span_of_arguments,
+};
 pub(crate) use bspline::assemble_pieces;
 pub(crate) use kernel::binomial;
 pub(crate) use kernel::{bspline_derivatives, de_boor_steps, with_copy};

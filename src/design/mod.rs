@@ -7,3 +7,12 @@
 //! surface) and nothing uses it.
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+mod class3;
+mod section_blossom;
+
+pub use class3::{
+    ConicJoin, CubicThroughConics, WeightAdjustment, cubic_developable_through_conics,
+    tangent_plane_conic,
+};
+pub use section_blossom::{SECTION_BLOSSOM_MAX_DEGREE, section_blossom};

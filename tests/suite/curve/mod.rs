@@ -34,6 +34,7 @@
 
 mod arbitrary_input;
 mod basis;
+mod blossom;
 mod conics;
 mod derivatives;
 mod fixtures;

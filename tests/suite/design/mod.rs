@@ -1,1 +1,3 @@
 //! The design constructions (`src/design/`): one module per construction.
+
+mod class3;
