@@ -95,6 +95,8 @@ pub use design::{HermiteEnd, direct_patch};
 pub use design::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch, ScalarBezier,
     to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
+    ConicJoin, CubicThroughConics, SECTION_BLOSSOM_MAX_DEGREE, WeightAdjustment,
+    cubic_developable_through_conics, section_blossom, tangent_plane_conic,
 };
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
@@ -102,7 +104,7 @@ pub use developable::{
     default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
-    Argument, Counted, DirectPatchDefect, ElementDefect, Error, Index, Parameter, ReferencePlane, TrimCurve,
+    Argument, ConicCondition, Counted, DirectPatchDefect, ElementDefect, Error, Index, Parameter, ReferencePlane, TrimCurve,
     TwoViewDefect, Undefined,
 };
 pub use projective::{

@@ -18,3 +18,9 @@ pub use reduce::{
     to_tensor_product_reduced, to_tensor_product_reduced_with,
 };
 pub use trim::{ScalarBezier, trimmed_patch};
+mod class3;
+mod section_blossom;
+pub use class3::{
+    ConicJoin, CubicThroughConics, WeightAdjustment, cubic_developable_through_conics,
+    tangent_plane_conic,
+pub use section_blossom::{SECTION_BLOSSOM_MAX_DEGREE, section_blossom};

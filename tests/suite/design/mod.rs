@@ -7,3 +7,4 @@ mod direct;
 
 mod reduce;
 mod trim;
+mod class3;
