@@ -258,6 +258,15 @@ pub enum Error {
         /// The domain of the second curve.
         second: (f64, f64),
     },
+    /// The data of an osculating conic (cone) do not determine one
+    /// ([`OsculatingConics`](crate::OsculatingConics)).
+    OsculatingConic(ConicDefect),
+    /// A patch of a tangent developable in point form reaches infinity
+    /// (the weight of a row, or of the segment between the rows, vanishes).
+    TangentPatchAtInfinity {
+        /// The parameter where it does.
+        t: f64,
+    },
     /// A requested tessellation has more vertices than `u32` indices can
     /// address, or than memory can hold.
     MeshTooLarge {
@@ -392,6 +401,41 @@ pub enum TwoViewDefect {
     FurtherPointOnGenerator,
     /// The tangent plane through g and the further point is a reference plane.
     TangentPlaneIsReference(ReferencePlane),
+    /// A trace line given for α does not lie in α.
+    TraceOffAlpha,
+    /// A trace line given for β does not lie in β.
+    TraceOffBeta,
+    /// The two trace lines do not meet (on α ∩ β), so no plane contains both.
+    TracesSkew,
+    /// The two trace lines coincide (both are α ∩ β), so they span no plane.
+    TracesCoincide,
+}
+
+/// Why [`OsculatingConics`](crate::OsculatingConics) cannot build the
+/// requested osculating conic (for planes: quadratic cone).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ConicDefect {
+    /// The element is not incident with the osculant (a point off the
+    /// osculating plane; a plane not through the point of regression).
+    OffOsculant,
+    /// The element lies on the curve's tangent (a point on the tangent
+    /// line; a plane through the generator).
+    OnTangent,
+    /// The given tangent is not incident with the element, or not with the
+    /// osculant (a line not in the osculating plane; a line not through the
+    /// point of regression).
+    TangentNotIncident,
+    /// The given tangent passes through the contact element (no conic
+    /// through it touches that line elsewhere).
+    TangentThroughContact,
+    /// The middle element is not on the curve's tangent.
+    MiddleOffTangent,
+    /// The point is not on the line α ∩ β.
+    PointOffAxis,
+    /// The point of regression lies on α ∩ β, so no tangent plane of a cone
+    /// with that vertex contains the line α ∩ β in a unique way.
+    RegressionPointOnAxis,
 }
 
 /// Which numeric argument of [`Error::InvalidArgument`].
@@ -406,6 +450,12 @@ pub enum Argument {
     Tolerance,
     /// A model size (positive and finite).
     Size,
+    /// A parameter of an osculating conic (finite).
+    ConicParameter,
+    /// A shift of the third vector of a G² continuation (finite).
+    ContinuationShift,
+    /// The length factor h of a tangent developable (non-zero and finite).
+    TangentLength,
 }
 
 impl fmt::Display for Index {
@@ -505,6 +555,14 @@ impl fmt::Display for TwoViewDefect {
             TwoViewDefect::FurtherPointOnGenerator => {
                 f.write_str("the further point lies on the generator")
             }
+            TwoViewDefect::TraceOffAlpha => f.write_str("the trace given for α does not lie in α"),
+            TwoViewDefect::TraceOffBeta => f.write_str("the trace given for β does not lie in β"),
+            TwoViewDefect::TracesSkew => {
+                f.write_str("the two traces do not meet, so no plane contains both")
+            }
+            TwoViewDefect::TracesCoincide => {
+                f.write_str("the two traces coincide, so they span no plane")
+            }
             TwoViewDefect::TangentPlaneIsReference(p) => {
                 write!(
                     f,
@@ -515,6 +573,28 @@ impl fmt::Display for TwoViewDefect {
     }
 }
 
+impl fmt::Display for ConicDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            ConicDefect::OffOsculant => {
+                "the element is off the osculating plane (for planes: misses the point of regression)"
+            }
+            ConicDefect::OnTangent => {
+                "the element lies on the curve's tangent (for planes: contains the generator)"
+            }
+            ConicDefect::TangentNotIncident => {
+                "the given tangent misses the element or the osculating plane (point of regression)"
+            }
+            ConicDefect::TangentThroughContact => {
+                "the given tangent passes through the contact element"
+            }
+            ConicDefect::MiddleOffTangent => "the middle element is off the curve's tangent",
+            ConicDefect::PointOffAxis => "the point is not on the line α ∩ β",
+            ConicDefect::RegressionPointOnAxis => "the point of regression lies on α ∩ β",
+        })
+    }
+}
+
 impl fmt::Display for Argument {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
@@ -522,6 +602,9 @@ impl fmt::Display for Argument {
             Argument::ContinuationRatio => "continuation ratio (must be positive and finite)",
             Argument::Tolerance => "tolerance (must be non-negative and finite)",
             Argument::Size => "model size (must be positive and finite)",
+            Argument::ConicParameter => "osculating conic parameter (must be finite)",
+            Argument::ContinuationShift => "continuation shift (must be finite)",
+            Argument::TangentLength => "tangent length (must be non-zero and finite)",
         })
     }
 }
@@ -644,6 +727,11 @@ impl fmt::Display for Error {
                 f,
                 "the domains [{}, {}] and [{}, {}] differ",
                 first.0, first.1, second.0, second.1
+            ),
+            Error::OsculatingConic(defect) => write!(f, "osculating conic: {defect}"),
+            Error::TangentPatchAtInfinity { t } => write!(
+                f,
+                "the tangent-developable patch reaches infinity at t = {t}"
             ),
             Error::MeshTooLarge { nt, nu } => {
                 write!(f, "a tessellation with {nt} × {nu} intervals is too large")

@@ -88,17 +88,19 @@ pub struct ReadmeDoctests;
 
 pub use curve::{
     BSplineCurve, BezierCurve, BezierSegment, Continuity, CurveForm, DualBSpline, DualBezier,
-    KnotVector, Level, MAX_DEGREE, PointCurve, RationalBSpline, RationalBezier, RationalCurve,
-    bernstein, geometric_continuity,
+    G2Continuation, KnotVector, Level, MAX_CONTACT_ORDER, MAX_DEGREE, OsculantContact,
+    OsculatingConics, PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
+    contact_order, geometric_continuity, osculant_contact,
 };
+pub use design::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
     Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
     default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
-    Argument, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane, TwoViewDefect,
-    Undefined,
+    Argument, ConicDefect, Counted, ElementDefect, Error, Index, Parameter, ReferencePlane,
+    TwoViewDefect, Undefined,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
@@ -122,9 +124,10 @@ pub use surface::{
 pub mod prelude {
     pub use crate::{
         BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
-        DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, KnotVector, Line, Mesh,
-        Orientation, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity,
-        RationalBSpline, RationalBezier, RationalCurve, RationalSurface, developability_defect,
-        geometric_continuity, orient_planes, wedge,
+        DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, G2Continuation, KnotVector,
+        Line, Mesh, Orientation, OsculatingConics, Plane, PlaneCurve, Point, PointCurve,
+        PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier, RationalCurve,
+        RationalSurface, contact_order, developability_defect, geometric_continuity, orient_planes,
+        osculant_contact, wedge,
     };
 }

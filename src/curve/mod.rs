@@ -15,8 +15,10 @@ mod conic;
 mod continuity;
 mod form;
 mod frame_elements;
+mod joins;
 mod kernel;
 mod knots;
+mod osculating;
 mod point_curve;
 mod rational_curve;
 mod roots;
@@ -25,8 +27,12 @@ pub use bezier::{BezierCurve, DualBezier, RationalBezier};
 pub use bspline::{BSplineCurve, BezierSegment, DualBSpline, RationalBSpline};
 pub use continuity::{Continuity, geometric_continuity};
 pub use form::CurveForm;
+pub use joins::{
+    G2Continuation, MAX_CONTACT_ORDER, OsculantContact, contact_order, osculant_contact,
+};
 pub use kernel::{Level, MAX_DEGREE, bernstein};
 pub use knots::KnotVector;
+pub use osculating::OsculatingConics;
 pub use point_curve::PointCurve;
 pub use rational_curve::RationalCurve;
 

@@ -7,3 +7,7 @@
 //! surface) and nothing uses it.
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+mod free;
+
+pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};

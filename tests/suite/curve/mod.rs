@@ -39,6 +39,8 @@ mod derivatives;
 mod fixtures;
 mod frames;
 mod invariance;
+mod joins;
+mod osculating;
 mod rewrites;
 mod robustness;
 mod roots;

@@ -1,1 +1,2 @@
 //! The design constructions (`src/design/`): one module per construction.
+mod free;
