@@ -310,6 +310,15 @@ pub enum Error {
         /// The domain of the second curve.
         second: (f64, f64),
     },
+    /// The data of an osculating conic (cone) do not determine one
+    /// ([`OsculatingConics`](crate::OsculatingConics)).
+    OsculatingConic(ConicDefect),
+    /// A patch of a tangent developable in point form reaches infinity
+    /// (the weight of a row, or of the segment between the rows, vanishes).
+    TangentPatchAtInfinity {
+        /// The parameter where it does.
+        t: f64,
+    },
     /// A requested tessellation has more vertices than `u32` indices can
     /// address, or than memory can hold.
     MeshTooLarge {
@@ -480,6 +489,41 @@ pub enum TwoViewDefect {
     FurtherPointOnGenerator,
     /// The tangent plane through g and the further point is a reference plane.
     TangentPlaneIsReference(ReferencePlane),
+    /// A trace line given for α does not lie in α.
+    TraceOffAlpha,
+    /// A trace line given for β does not lie in β.
+    TraceOffBeta,
+    /// The two trace lines do not meet (on α ∩ β), so no plane contains both.
+    TracesSkew,
+    /// The two trace lines coincide (both are α ∩ β), so they span no plane.
+    TracesCoincide,
+}
+
+/// Why [`OsculatingConics`](crate::OsculatingConics) cannot build the
+/// requested osculating conic (for planes: quadratic cone).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ConicDefect {
+    /// The element is not incident with the osculant (a point off the
+    /// osculating plane; a plane not through the point of regression).
+    OffOsculant,
+    /// The element lies on the curve's tangent (a point on the tangent
+    /// line; a plane through the generator).
+    OnTangent,
+    /// The given tangent is not incident with the element, or not with the
+    /// osculant (a line not in the osculating plane; a line not through the
+    /// point of regression).
+    TangentNotIncident,
+    /// The given tangent passes through the contact element (no conic
+    /// through it touches that line elsewhere).
+    TangentThroughContact,
+    /// The middle element is not on the curve's tangent.
+    MiddleOffTangent,
+    /// The point is not on the line α ∩ β.
+    PointOffAxis,
+    /// The point of regression lies on α ∩ β, so no tangent plane of a cone
+    /// with that vertex contains the line α ∩ β in a unique way.
+    RegressionPointOnAxis,
 }
 
 /// Why the data of [`direct_patch`](crate::direct_patch) fail. `end` is 0
@@ -610,8 +654,6 @@ pub enum ConicCondition {
     /// generators run over complementary parameter intervals of the line
     /// of regression; size: the Möbius factor, negative).
     OppositeArcs,
-}
-
 impl fmt::Display for ConicCondition {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -620,32 +662,24 @@ impl fmt::Display for ConicCondition {
             }
             ConicCondition::SecondConicDegenerate => {
                 f.write_str("the control points of the second conic are collinear")
-            }
             ConicCondition::SamePlane => f.write_str("the two conics lie in one plane"),
             ConicCondition::FirstOsculatingPlane => {
                 f.write_str("A₀, C₀, A₁, C₁ are not coplanar (no osculating plane at B₀)")
-            }
             ConicCondition::LastOsculatingPlane => {
                 f.write_str("A₁, C₁, A₂, C₂ are not coplanar (no osculating plane at B₃)")
-            }
             ConicCondition::CoincidentControlPoints(i) => {
                 write!(
                     f,
                     "A{i} and C{i} coincide (no edge of the regression polygon)"
                 )
-            }
             ConicCondition::EdgesCoincide(i) => {
                 write!(f, "the edge lines meeting in B{} coincide", i + 1)
-            }
             ConicCondition::CrossRatio => {
                 f.write_str("the cross ratio of eq. 15 is degenerate (0, 1 or ∞)")
-            }
             ConicCondition::FirstTangency => {
                 f.write_str("the line of the two planes does not touch the first conic (weights)")
-            }
             ConicCondition::SecondTangency => {
                 f.write_str("the line of the two planes does not touch the second conic (weights)")
-            }
             ConicCondition::WeightAdjustment(i) => write!(
                 f,
                 "no middle weight makes conic {} touch the line of the two planes",
@@ -653,9 +687,14 @@ impl fmt::Display for ConicCondition {
             ),
             ConicCondition::OppositeArcs => {
                 f.write_str("the two segments lie on opposite arcs of the developable")
-            }
         }
     }
+    /// A parameter of an osculating conic (finite).
+    ConicParameter,
+    /// A shift of the third vector of a G² continuation (finite).
+    ContinuationShift,
+    /// The length factor h of a tangent developable (non-zero and finite).
+    TangentLength,
 }
 
 impl fmt::Display for Index {
@@ -763,6 +802,14 @@ impl fmt::Display for TwoViewDefect {
             TwoViewDefect::FurtherPointOnGenerator => {
                 f.write_str("the further point lies on the generator")
             }
+            TwoViewDefect::TraceOffAlpha => f.write_str("the trace given for α does not lie in α"),
+            TwoViewDefect::TraceOffBeta => f.write_str("the trace given for β does not lie in β"),
+            TwoViewDefect::TracesSkew => {
+                f.write_str("the two traces do not meet, so no plane contains both")
+            }
+            TwoViewDefect::TracesCoincide => {
+                f.write_str("the two traces coincide, so they span no plane")
+            }
             TwoViewDefect::TangentPlaneIsReference(p) => {
                 write!(
                     f,
@@ -784,27 +831,31 @@ impl fmt::Display for DirectPatchDefect {
                 write!(f, "generator g{end} lies in {plane}")
             }
             DirectPatchDefect::GeneratorParallelToReference { end, plane } => write!(
-                f,
                 "generator g{end} is parallel to {plane} (the boundary would pass through infinity)"
-            ),
             DirectPatchDefect::GeneratorMeetsAxis { end, incidence } => write!(
-                f,
                 "generator g{end} meets the line α ∩ β (incidence {incidence:e}): no conic touching it"
-            ),
             DirectPatchDefect::NoConicSegment { plane, dependence } => write!(
-                f,
                 "the Bézier points in {plane} are collinear (dependence {dependence:e}): no conic segment"
-            ),
             DirectPatchDefect::EndTangentsMeetOnAxis { incidence } => write!(
-                f,
                 "the end tangents in α meet on α ∩ β (parallel for parallel planes; incidence {incidence:e}): no conic touches it"
-            ),
             DirectPatchDefect::NoPositiveRoot { roots } => write!(
-                f,
                 "no positive Möbius factor (roots {}, {}): the boundary conics touch α ∩ β on opposite sides",
                 roots[0], roots[1]
-            ),
         }
+impl fmt::Display for ConicDefect {
+        f.write_str(match self {
+            ConicDefect::OffOsculant => {
+                "the element is off the osculating plane (for planes: misses the point of regression)"
+            ConicDefect::OnTangent => {
+                "the element lies on the curve's tangent (for planes: contains the generator)"
+            ConicDefect::TangentNotIncident => {
+                "the given tangent misses the element or the osculating plane (point of regression)"
+            ConicDefect::TangentThroughContact => {
+                "the given tangent passes through the contact element"
+            ConicDefect::MiddleOffTangent => "the middle element is off the curve's tangent",
+            ConicDefect::PointOffAxis => "the point is not on the line α ∩ β",
+            ConicDefect::RegressionPointOnAxis => "the point of regression lies on α ∩ β",
+        })
     }
 }
 
@@ -817,6 +868,9 @@ impl fmt::Display for Argument {
             Argument::Parameter => "parameter (must be finite)",
             Argument::Size => "model size (must be positive and finite)",
             Argument::BlossomArgument => "blossom argument (must be finite)",
+            Argument::ConicParameter => "osculating conic parameter (must be finite)",
+            Argument::ContinuationShift => "continuation shift (must be finite)",
+            Argument::TangentLength => "tangent length (must be non-zero and finite)",
         })
     }
 }
@@ -974,6 +1028,9 @@ impl fmt::Display for Error {
             Error::ConicPair { condition, size } => write!(
                 f,
                 "no cubic developable through the two conics: {condition} (size {size:e})"
+            Error::OsculatingConic(defect) => write!(f, "osculating conic: {defect}"),
+            Error::TangentPatchAtInfinity { t } => write!(
+                "the tangent-developable patch reaches infinity at t = {t}"
             ),
             Error::MeshTooLarge { nt, nu } => {
                 write!(f, "a tessellation with {nt} × {nu} intervals is too large")

@@ -24,3 +24,5 @@ pub use class3::{
     ConicJoin, CubicThroughConics, WeightAdjustment, cubic_developable_through_conics,
     tangent_plane_conic,
 pub use section_blossom::{SECTION_BLOSSOM_MAX_DEGREE, section_blossom};
+mod free;
+pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};

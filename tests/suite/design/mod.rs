@@ -8,3 +8,4 @@ mod direct;
 mod reduce;
 mod trim;
 mod class3;
+mod free;
