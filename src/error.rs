@@ -605,6 +605,12 @@ pub enum Argument {
     Size,
     /// An argument of a blossom (finite).
     BlossomArgument,
+    /// A parameter of an osculating conic (finite).
+    ConicParameter,
+    /// A shift of the third vector of a G² continuation (finite).
+    ContinuationShift,
+    /// The length factor h of a tangent developable (non-zero and finite).
+    TangentLength,
 }
 
 /// Which condition of the cubic developable through two conics
@@ -654,6 +660,8 @@ pub enum ConicCondition {
     /// generators run over complementary parameter intervals of the line
     /// of regression; size: the Möbius factor, negative).
     OppositeArcs,
+}
+
 impl fmt::Display for ConicCondition {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -662,24 +670,32 @@ impl fmt::Display for ConicCondition {
             }
             ConicCondition::SecondConicDegenerate => {
                 f.write_str("the control points of the second conic are collinear")
+            }
             ConicCondition::SamePlane => f.write_str("the two conics lie in one plane"),
             ConicCondition::FirstOsculatingPlane => {
                 f.write_str("A₀, C₀, A₁, C₁ are not coplanar (no osculating plane at B₀)")
+            }
             ConicCondition::LastOsculatingPlane => {
                 f.write_str("A₁, C₁, A₂, C₂ are not coplanar (no osculating plane at B₃)")
+            }
             ConicCondition::CoincidentControlPoints(i) => {
                 write!(
                     f,
                     "A{i} and C{i} coincide (no edge of the regression polygon)"
                 )
+            }
             ConicCondition::EdgesCoincide(i) => {
                 write!(f, "the edge lines meeting in B{} coincide", i + 1)
+            }
             ConicCondition::CrossRatio => {
                 f.write_str("the cross ratio of eq. 15 is degenerate (0, 1 or ∞)")
+            }
             ConicCondition::FirstTangency => {
                 f.write_str("the line of the two planes does not touch the first conic (weights)")
+            }
             ConicCondition::SecondTangency => {
                 f.write_str("the line of the two planes does not touch the second conic (weights)")
+            }
             ConicCondition::WeightAdjustment(i) => write!(
                 f,
                 "no middle weight makes conic {} touch the line of the two planes",
@@ -687,14 +703,9 @@ impl fmt::Display for ConicCondition {
             ),
             ConicCondition::OppositeArcs => {
                 f.write_str("the two segments lie on opposite arcs of the developable")
+            }
         }
     }
-    /// A parameter of an osculating conic (finite).
-    ConicParameter,
-    /// A shift of the third vector of a G² continuation (finite).
-    ContinuationShift,
-    /// The length factor h of a tangent developable (non-zero and finite).
-    TangentLength,
 }
 
 impl fmt::Display for Index {
@@ -831,27 +842,45 @@ impl fmt::Display for DirectPatchDefect {
                 write!(f, "generator g{end} lies in {plane}")
             }
             DirectPatchDefect::GeneratorParallelToReference { end, plane } => write!(
+                f,
                 "generator g{end} is parallel to {plane} (the boundary would pass through infinity)"
+            ),
             DirectPatchDefect::GeneratorMeetsAxis { end, incidence } => write!(
+                f,
                 "generator g{end} meets the line α ∩ β (incidence {incidence:e}): no conic touching it"
+            ),
             DirectPatchDefect::NoConicSegment { plane, dependence } => write!(
+                f,
                 "the Bézier points in {plane} are collinear (dependence {dependence:e}): no conic segment"
+            ),
             DirectPatchDefect::EndTangentsMeetOnAxis { incidence } => write!(
+                f,
                 "the end tangents in α meet on α ∩ β (parallel for parallel planes; incidence {incidence:e}): no conic touches it"
+            ),
             DirectPatchDefect::NoPositiveRoot { roots } => write!(
+                f,
                 "no positive Möbius factor (roots {}, {}): the boundary conics touch α ∩ β on opposite sides",
                 roots[0], roots[1]
+            ),
         }
+    }
+}
+
 impl fmt::Display for ConicDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
             ConicDefect::OffOsculant => {
                 "the element is off the osculating plane (for planes: misses the point of regression)"
+            }
             ConicDefect::OnTangent => {
                 "the element lies on the curve's tangent (for planes: contains the generator)"
+            }
             ConicDefect::TangentNotIncident => {
                 "the given tangent misses the element or the osculating plane (point of regression)"
+            }
             ConicDefect::TangentThroughContact => {
                 "the given tangent passes through the contact element"
+            }
             ConicDefect::MiddleOffTangent => "the middle element is off the curve's tangent",
             ConicDefect::PointOffAxis => "the point is not on the line α ∩ β",
             ConicDefect::RegressionPointOnAxis => "the point of regression lies on α ∩ β",
@@ -1028,8 +1057,10 @@ impl fmt::Display for Error {
             Error::ConicPair { condition, size } => write!(
                 f,
                 "no cubic developable through the two conics: {condition} (size {size:e})"
+            ),
             Error::OsculatingConic(defect) => write!(f, "osculating conic: {defect}"),
             Error::TangentPatchAtInfinity { t } => write!(
+                f,
                 "the tangent-developable patch reaches infinity at t = {t}"
             ),
             Error::MeshTooLarge { nt, nu } => {

@@ -8,21 +8,22 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
+mod class3;
 mod direct;
-
-pub use direct::{HermiteEnd, direct_patch};
+mod free;
 mod reduce;
+mod section_blossom;
 mod trim;
+
+pub use class3::{
+    ConicJoin, CubicThroughConics, WeightAdjustment, cubic_developable_through_conics,
+    tangent_plane_conic,
+};
+pub use direct::{HermiteEnd, direct_patch};
+pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use reduce::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,
     to_tensor_product_reduced, to_tensor_product_reduced_with,
 };
-pub use trim::{ScalarBezier, trimmed_patch};
-mod class3;
-mod section_blossom;
-pub use class3::{
-    ConicJoin, CubicThroughConics, WeightAdjustment, cubic_developable_through_conics,
-    tangent_plane_conic,
 pub use section_blossom::{SECTION_BLOSSOM_MAX_DEGREE, section_blossom};
-mod free;
-pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
+pub use trim::{ScalarBezier, trimmed_patch};

@@ -503,7 +503,7 @@ pub(super) fn product(f: &[f64], g: &[DVec4]) -> Vec<DVec4> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::PlaneCurve;
+    use crate::ToTensorProduct;
 
     fn twisted_cubic() -> DualBezier {
         DualBezier::new(vec![

@@ -289,6 +289,7 @@ fn elevate_scalar(c: &[f64], n: usize) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ToTensorProduct;
     use crate::{DualBezier, Plane, PlaneCurve, Point, RationalCurve};
 
     fn patch() -> (DualBezier, RationalSurface) {

@@ -12,7 +12,8 @@
 
 use developable::{
     ConicCondition, ConicJoin, CurveForm, DualBezier, Error, Plane, PlaneCurve, Projectivity,
-    RationalCurve, cubic_developable_through_conics, section_blossom, tangent_plane_conic,
+    RationalCurve, ToTensorProduct, cubic_developable_through_conics, section_blossom,
+    tangent_plane_conic,
 };
 use glam::{DMat4, DVec4};
 use proptest::prelude::*;
