@@ -66,7 +66,7 @@ pub struct BasePointRemoval {
     /// Which reference plane's row.
     pub plane: ReferencePlane,
     /// Where: a parameter inside [0, 1] is a base point of the patch that
-    /// [`PlaneCurve::to_tensor_product`](crate::PlaneCurve::to_tensor_product)
+    /// [`ToTensorProduct::to_tensor_product`](crate::ToTensorProduct::to_tensor_product)
     /// refuses; one outside only lowers the degree.
     pub t: BaseParameter,
     /// How many linear factors (t − t₀) were divided out.
@@ -168,7 +168,7 @@ pub fn to_tensor_product_reduced(
 /// regression there: the patch touches the cuspidal edge at that boundary
 /// point.
 ///
-/// The options are those of [`PlaneCurve::to_tensor_product_with`](crate::PlaneCurve::to_tensor_product_with)
+/// The options are those of [`ToTensorProduct::to_tensor_product_with`](crate::ToTensorProduct::to_tensor_product_with)
 /// (ratio λ, and whether a patch containing part of the line of regression
 /// is converted; a tangent plane U(t₀) with t₀ inside the domain always
 /// has the edge inside on one side of t₀, since the line of regression

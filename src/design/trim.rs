@@ -148,7 +148,7 @@ impl ScalarBezier {
 /// ```
 ///
 /// For each t, T₀(t) and T₁(t) lie on the line of A(t) and B(t), so a
-/// developable patch (from [`PlaneCurve::to_tensor_product`](crate::PlaneCurve::to_tensor_product)
+/// developable patch (from [`ToTensorProduct::to_tensor_product`](crate::ToTensorProduct::to_tensor_product)
 /// or [`to_tensor_product_reduced`](crate::to_tensor_product_reduced))
 /// gives a developable patch with the same generators and non-planar
 /// boundaries. The homogeneous form is exact: u is the patch's own
