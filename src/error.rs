@@ -189,7 +189,12 @@ pub enum Error {
     /// The data of the two-view construction ([`two_view_traces`](crate::two_view_traces))
     /// do not determine a tangent plane.
     TwoView(TwoViewDefect),
-    /// The two reference planes α and β of a conversion coincide.
+    /// The end data of a direct (2, 1) patch
+    /// ([`direct_patch`](crate::direct_patch)) determine no developable
+    /// patch between the end generators and between α and β.
+    DirectPatch(DirectPatchDefect),
+    /// The two reference planes α and β of a conversion (or of a direct
+    /// patch) coincide.
     CoincidentReferencePlanes,
     /// A reference or section plane contains the generator at t, so its
     /// row of the tensor-product net (its section curve) has a base point
@@ -213,6 +218,27 @@ pub enum Error {
         t: f64,
         /// Which plane.
         plane: ReferencePlane,
+    },
+    /// The two trim curves T₀ and T₁ of a trimmed patch meet at t
+    /// (u₀(t) = u₁(t)): the generator segment between them has length zero.
+    TrimCurvesMeet {
+        /// The first such parameter.
+        t: f64,
+    },
+    /// A trim curve of a trimmed patch passes through infinity at t (its
+    /// weight vanishes there).
+    TrimCurveAtInfinity {
+        /// The first such parameter.
+        t: f64,
+        /// Which trim curve.
+        curve: TrimCurve,
+    },
+    /// The weights of the two trim curves have opposite signs, so the
+    /// generator segment between them passes through infinity (the surface's
+    /// weight vanishes between u₀(t) and u₁(t)).
+    TrimSegmentAtInfinity {
+        /// A parameter where it does.
+        t: f64,
     },
     /// The patch between α and β contains part of the line of regression
     /// (the cuspidal edge, where the surface folds back on itself) for
@@ -284,6 +310,15 @@ pub enum Error {
         /// The domain of the second curve.
         second: (f64, f64),
     },
+    /// The data of an osculating conic (cone) do not determine one
+    /// ([`OsculatingConics`](crate::OsculatingConics)).
+    OsculatingConic(ConicDefect),
+    /// A patch of a tangent developable in point form reaches infinity
+    /// (the weight of a row, or of the segment between the rows, vanishes).
+    TangentPatchAtInfinity {
+        /// The parameter where it does.
+        t: f64,
+    },
     /// A requested tessellation has more vertices than `u32` indices can
     /// address, or than memory can hold.
     MeshTooLarge {
@@ -291,6 +326,15 @@ pub enum Error {
         nt: usize,
         /// Intervals in u.
         nu: usize,
+    },
+    /// Two conic segments do not bound a developable of class 3
+    /// ([`cubic_developable_through_conics`](crate::cubic_developable_through_conics),
+    /// §5, eq. 14–16): the named condition fails by the given scale-free size.
+    ConicPair {
+        /// The condition that fails.
+        condition: ConicCondition,
+        /// Its scale-free size (see [`ConicCondition`] for each measure).
+        size: f64,
     },
 }
 
@@ -341,6 +385,8 @@ pub enum Counted {
     IntervalsT,
     /// Intervals of a tessellation in u.
     IntervalsU,
+    /// Arguments of a blossom (one per degree).
+    BlossomArguments,
 }
 
 /// Which parameter of [`Error::ParameterOutOfDomain`].
@@ -361,6 +407,24 @@ pub enum ReferencePlane {
     Beta,
     /// The plane of a planar section.
     Section,
+}
+
+/// Which trim curve of a trimmed patch ([`Error::TrimCurveAtInfinity`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrimCurve {
+    /// T₀, the image of u₀ (row v = 0 of the trimmed patch).
+    Lower,
+    /// T₁, the image of u₁ (row v = 1).
+    Upper,
+}
+
+impl fmt::Display for TrimCurve {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            TrimCurve::Lower => "trim curve T₀",
+            TrimCurve::Upper => "trim curve T₁",
+        })
+    }
 }
 
 /// What [`Error::Degenerate`] could not form.
@@ -387,6 +451,9 @@ pub enum Undefined {
     TangentPlane,
     /// A line from Plücker coordinates (zero, non-finite or off the Klein quadric).
     Line,
+    /// The conic of a class-3 developable in one of its tangent planes (the
+    /// developable is a cone or a cylinder there: the conic shrinks to a point).
+    TangentPlaneConic,
 }
 
 /// What [`Error::DegenerateElement`] found wrong with an input element.
@@ -422,6 +489,104 @@ pub enum TwoViewDefect {
     FurtherPointOnGenerator,
     /// The tangent plane through g and the further point is a reference plane.
     TangentPlaneIsReference(ReferencePlane),
+    /// A trace line given for α does not lie in α.
+    TraceOffAlpha,
+    /// A trace line given for β does not lie in β.
+    TraceOffBeta,
+    /// The two trace lines do not meet (on α ∩ β), so no plane contains both.
+    TracesSkew,
+    /// The two trace lines coincide (both are α ∩ β), so they span no plane.
+    TracesCoincide,
+}
+
+/// Why [`OsculatingConics`](crate::OsculatingConics) cannot build the
+/// requested osculating conic (for planes: quadratic cone).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ConicDefect {
+    /// The element is not incident with the osculant (a point off the
+    /// osculating plane; a plane not through the point of regression).
+    OffOsculant,
+    /// The element lies on the curve's tangent (a point on the tangent
+    /// line; a plane through the generator).
+    OnTangent,
+    /// The given tangent is not incident with the element, or not with the
+    /// osculant (a line not in the osculating plane; a line not through the
+    /// point of regression).
+    TangentNotIncident,
+    /// The given tangent passes through the contact element (no conic
+    /// through it touches that line elsewhere).
+    TangentThroughContact,
+    /// The middle element is not on the curve's tangent.
+    MiddleOffTangent,
+    /// The point is not on the line α ∩ β.
+    PointOffAxis,
+    /// The point of regression lies on α ∩ β, so no tangent plane of a cone
+    /// with that vertex contains the line α ∩ β in a unique way.
+    RegressionPointOnAxis,
+}
+
+/// Why the data of [`direct_patch`](crate::direct_patch) fail. `end` is 0
+/// for the data (g₀, τ₀) at t = 0 and 1 for (g₁, τ₁) at t = 1; the numbers
+/// are the scale-free measures that were tested (see the function's docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum DirectPatchDefect {
+    /// The end generator does not lie in its tangent plane: the largest
+    /// scale-free incidence |τ·X|/(‖τ‖‖X‖) of two points X of the line.
+    GeneratorOffTangentPlane {
+        /// Which end.
+        end: usize,
+        /// The incidence measure (above the tolerance).
+        incidence: f64,
+    },
+    /// The end generator lies in a reference plane (it has no point there).
+    GeneratorInReference {
+        /// Which end.
+        end: usize,
+        /// Which plane.
+        plane: ReferencePlane,
+    },
+    /// The end generator is parallel to a reference plane: it meets it at
+    /// infinity, so that boundary would pass through infinity.
+    GeneratorParallelToReference {
+        /// Which end.
+        end: usize,
+        /// Which plane.
+        plane: ReferencePlane,
+    },
+    /// The end generator meets the line a = α ∩ β: its points in α and β
+    /// coincide, and no conic through that point of a can touch a.
+    GeneratorMeetsAxis {
+        /// Which end.
+        end: usize,
+        /// The scale-free incidence of its point in α with β.
+        incidence: f64,
+    },
+    /// The Bézier points of the boundary in a reference plane are
+    /// collinear, so they span no conic segment: a tangent plane contains
+    /// the other end's point in that plane (both generators in τ₀ or τ₁,
+    /// τ₀ = τ₁, the generators meeting in the plane, or τ₀ ∩ τ₁ lying in it).
+    NoConicSegment {
+        /// Which plane.
+        plane: ReferencePlane,
+        /// The scale-free dependence ‖A₀∧A₁∧A₂‖/(‖A₀‖‖A₁‖‖A₂‖) of the three points.
+        dependence: f64,
+    },
+    /// The end tangents in α meet on a = α ∩ β (for parallel α, β: they are
+    /// parallel), so no conic segment between them touches a.
+    EndTangentsMeetOnAxis {
+        /// The scale-free incidence of τ₀ ∩ τ₁ ∩ α with β.
+        incidence: f64,
+    },
+    /// The quadratic E₁₂c² + E₀₂c + E₀₁ = 0 for the Möbius factor of the β
+    /// row has no positive root: the conics in α and β touch a on opposite
+    /// sides, so no patch between the end generators is developable.
+    NoPositiveRoot {
+        /// The two roots (their common real part if rounding makes them
+        /// complex; ±∞ for a vanishing leading coefficient).
+        roots: [f64; 2],
+    },
 }
 
 /// Which numeric argument of [`Error::InvalidArgument`].
@@ -438,6 +603,109 @@ pub enum Argument {
     Parameter,
     /// A model size (positive and finite).
     Size,
+    /// An argument of a blossom (finite).
+    BlossomArgument,
+    /// A parameter of an osculating conic (finite).
+    ConicParameter,
+    /// A shift of the third vector of a G² continuation (finite).
+    ContinuationShift,
+    /// The length factor h of a tangent developable (non-zero and finite).
+    TangentLength,
+}
+
+/// Which condition of the cubic developable through two conics
+/// ([`Error::ConicPair`], §5 eq. 14–16) fails, with the measure reported
+/// as its size. Conic 1 has control points A₀, A₁, A₂ in the plane π₁,
+/// conic 2 has C₀, C₁, C₂ in π₂; all measures are scale-free (each
+/// homogeneous vector divided by its norm).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ConicCondition {
+    /// The control points of conic 1 are collinear (size: ‖Â₀∧Â₁∧Â₂‖).
+    FirstConicDegenerate,
+    /// The control points of conic 2 are collinear (size: ‖Ĉ₀∧Ĉ₁∧Ĉ₂‖).
+    SecondConicDegenerate,
+    /// The two conics lie in one plane (size: the projective distance of π₁ and π₂).
+    SamePlane,
+    /// A₀, C₀, A₁, C₁ are not coplanar, so they span no osculating plane of
+    /// the line of regression at B₀ (size: |det[Â₀, Ĉ₀, Â₁, Ĉ₁]|).
+    FirstOsculatingPlane,
+    /// A₁, C₁, A₂, C₂ are not coplanar (osculating plane at B₃; size:
+    /// |det[Â₁, Ĉ₁, Â₂, Ĉ₂]|).
+    LastOsculatingPlane,
+    /// Aᵢ and Cᵢ coincide for the index given (no edge line BᵢBᵢ₊₁; size:
+    /// their projective distance).
+    CoincidentControlPoints(usize),
+    /// The edge lines through A₀C₀, A₁C₁ (index 0) or A₁C₁, A₂C₂ (index 1)
+    /// coincide, so B₁ (B₂) is undefined (size: the scale-free norm of the
+    /// computed intersection).
+    EdgesCoincide(usize),
+    /// The cross ratio of eq. 15 is degenerate, 0, 1 or ∞ (size: the
+    /// smallest coordinate of A₁, C₁ on the edge B₁B₂, or the cross ratio):
+    /// a point Aᵢ or Cᵢ at a vertex Bᵢ (a conic in an end plane of the
+    /// patch), or Aᵢ = Cᵢ (the quadratic-cone case).
+    CrossRatio,
+    /// The line π₁ ∩ π₂ does not touch conic 1: the weight condition (size:
+    /// the relative discriminant (f₁² − f₀f₂)/(f₁² + |f₀f₂|), fᵢ = π₂·Aᵢ;
+    /// a middle weight off by a factor ω gives (ω² − 1)/(ω² + 1)).
+    FirstTangency,
+    /// The line π₁ ∩ π₂ does not touch conic 2 (the weight condition; size
+    /// as for [`ConicCondition::FirstTangency`] with the roles swapped).
+    SecondTangency,
+    /// The weight adjustment is impossible for the conic given (0: conic 1,
+    /// 1: conic 2): the line π₁ ∩ π₂ separates its end points or passes
+    /// through its middle control point (size: the tangency defect).
+    WeightAdjustment(usize),
+    /// The two segments lie on opposite arcs of the developable (their
+    /// generators run over complementary parameter intervals of the line
+    /// of regression; size: the Möbius factor, negative).
+    OppositeArcs,
+}
+
+impl fmt::Display for ConicCondition {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ConicCondition::FirstConicDegenerate => {
+                f.write_str("the control points of the first conic are collinear")
+            }
+            ConicCondition::SecondConicDegenerate => {
+                f.write_str("the control points of the second conic are collinear")
+            }
+            ConicCondition::SamePlane => f.write_str("the two conics lie in one plane"),
+            ConicCondition::FirstOsculatingPlane => {
+                f.write_str("A₀, C₀, A₁, C₁ are not coplanar (no osculating plane at B₀)")
+            }
+            ConicCondition::LastOsculatingPlane => {
+                f.write_str("A₁, C₁, A₂, C₂ are not coplanar (no osculating plane at B₃)")
+            }
+            ConicCondition::CoincidentControlPoints(i) => {
+                write!(
+                    f,
+                    "A{i} and C{i} coincide (no edge of the regression polygon)"
+                )
+            }
+            ConicCondition::EdgesCoincide(i) => {
+                write!(f, "the edge lines meeting in B{} coincide", i + 1)
+            }
+            ConicCondition::CrossRatio => {
+                f.write_str("the cross ratio of eq. 15 is degenerate (0, 1 or ∞)")
+            }
+            ConicCondition::FirstTangency => {
+                f.write_str("the line of the two planes does not touch the first conic (weights)")
+            }
+            ConicCondition::SecondTangency => {
+                f.write_str("the line of the two planes does not touch the second conic (weights)")
+            }
+            ConicCondition::WeightAdjustment(i) => write!(
+                f,
+                "no middle weight makes conic {} touch the line of the two planes",
+                i + 1
+            ),
+            ConicCondition::OppositeArcs => {
+                f.write_str("the two segments lie on opposite arcs of the developable")
+            }
+        }
+    }
 }
 
 impl fmt::Display for Index {
@@ -466,6 +734,7 @@ impl fmt::Display for Counted {
             Counted::EdgeSamples => "samples along the edge",
             Counted::IntervalsT => "tessellation intervals in t",
             Counted::IntervalsU => "tessellation intervals in u",
+            Counted::BlossomArguments => "blossom arguments (one per degree)",
         })
     }
 }
@@ -506,6 +775,9 @@ impl fmt::Display for Undefined {
             Undefined::Torsion => "torsion (no osculating plane, or an overflow)",
             Undefined::TangentPlane => "tangent plane (S_t × S_u vanishes)",
             Undefined::Line => "line (zero, non-finite or off the Klein quadric)",
+            Undefined::TangentPlaneConic => {
+                "conic in the tangent plane (its control points are collinear: a cone or cylinder)"
+            }
         })
     }
 }
@@ -541,6 +813,14 @@ impl fmt::Display for TwoViewDefect {
             TwoViewDefect::FurtherPointOnGenerator => {
                 f.write_str("the further point lies on the generator")
             }
+            TwoViewDefect::TraceOffAlpha => f.write_str("the trace given for α does not lie in α"),
+            TwoViewDefect::TraceOffBeta => f.write_str("the trace given for β does not lie in β"),
+            TwoViewDefect::TracesSkew => {
+                f.write_str("the two traces do not meet, so no plane contains both")
+            }
+            TwoViewDefect::TracesCoincide => {
+                f.write_str("the two traces coincide, so they span no plane")
+            }
             TwoViewDefect::TangentPlaneIsReference(p) => {
                 write!(
                     f,
@@ -548,6 +828,63 @@ impl fmt::Display for TwoViewDefect {
                 )
             }
         }
+    }
+}
+
+impl fmt::Display for DirectPatchDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DirectPatchDefect::GeneratorOffTangentPlane { end, incidence } => write!(
+                f,
+                "generator g{end} does not lie in its tangent plane (incidence {incidence:e})"
+            ),
+            DirectPatchDefect::GeneratorInReference { end, plane } => {
+                write!(f, "generator g{end} lies in {plane}")
+            }
+            DirectPatchDefect::GeneratorParallelToReference { end, plane } => write!(
+                f,
+                "generator g{end} is parallel to {plane} (the boundary would pass through infinity)"
+            ),
+            DirectPatchDefect::GeneratorMeetsAxis { end, incidence } => write!(
+                f,
+                "generator g{end} meets the line α ∩ β (incidence {incidence:e}): no conic touching it"
+            ),
+            DirectPatchDefect::NoConicSegment { plane, dependence } => write!(
+                f,
+                "the Bézier points in {plane} are collinear (dependence {dependence:e}): no conic segment"
+            ),
+            DirectPatchDefect::EndTangentsMeetOnAxis { incidence } => write!(
+                f,
+                "the end tangents in α meet on α ∩ β (parallel for parallel planes; incidence {incidence:e}): no conic touches it"
+            ),
+            DirectPatchDefect::NoPositiveRoot { roots } => write!(
+                f,
+                "no positive Möbius factor (roots {}, {}): the boundary conics touch α ∩ β on opposite sides",
+                roots[0], roots[1]
+            ),
+        }
+    }
+}
+
+impl fmt::Display for ConicDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            ConicDefect::OffOsculant => {
+                "the element is off the osculating plane (for planes: misses the point of regression)"
+            }
+            ConicDefect::OnTangent => {
+                "the element lies on the curve's tangent (for planes: contains the generator)"
+            }
+            ConicDefect::TangentNotIncident => {
+                "the given tangent misses the element or the osculating plane (point of regression)"
+            }
+            ConicDefect::TangentThroughContact => {
+                "the given tangent passes through the contact element"
+            }
+            ConicDefect::MiddleOffTangent => "the middle element is off the curve's tangent",
+            ConicDefect::PointOffAxis => "the point is not on the line α ∩ β",
+            ConicDefect::RegressionPointOnAxis => "the point of regression lies on α ∩ β",
+        })
     }
 }
 
@@ -559,6 +896,10 @@ impl fmt::Display for Argument {
             Argument::Tolerance => "tolerance (must be non-negative and finite)",
             Argument::Parameter => "parameter (must be finite)",
             Argument::Size => "model size (must be positive and finite)",
+            Argument::BlossomArgument => "blossom argument (must be finite)",
+            Argument::ConicParameter => "osculating conic parameter (must be finite)",
+            Argument::ContinuationShift => "continuation shift (must be finite)",
+            Argument::TangentLength => "tangent length (must be non-zero and finite)",
         })
     }
 }
@@ -649,6 +990,7 @@ impl fmt::Display for Error {
                 write!(f, "element {index} is degenerate: {what}")
             }
             Error::TwoView(defect) => write!(f, "two-view construction: {defect}"),
+            Error::DirectPatch(defect) => write!(f, "direct (2, 1) patch: {defect}"),
             Error::CoincidentReferencePlanes => write!(f, "the reference planes coincide"),
             Error::ReferenceContainsGenerator { t, plane } => write!(
                 f,
@@ -661,6 +1003,17 @@ impl fmt::Display for Error {
             Error::PatchAtInfinity { t, plane } => {
                 write!(f, "the section with {plane} reaches infinity at t = {t}")
             }
+            Error::TrimCurvesMeet { t } => write!(
+                f,
+                "the trim curves meet at t = {t} (u₀(t) = u₁(t): a generator segment of length zero)"
+            ),
+            Error::TrimCurveAtInfinity { t, curve } => {
+                write!(f, "{curve} passes through infinity at t = {t}")
+            }
+            Error::TrimSegmentAtInfinity { t } => write!(
+                f,
+                "the generator segment between the trim curves passes through infinity at t = {t} (their weights have opposite signs)"
+            ),
             Error::CuspidalEdge { start, end } => write!(
                 f,
                 "the patch contains the line of regression (a cuspidal edge) for t in [{start}, {end}]"
@@ -700,6 +1053,15 @@ impl fmt::Display for Error {
                 f,
                 "the domains [{}, {}] and [{}, {}] differ",
                 first.0, first.1, second.0, second.1
+            ),
+            Error::ConicPair { condition, size } => write!(
+                f,
+                "no cubic developable through the two conics: {condition} (size {size:e})"
+            ),
+            Error::OsculatingConic(defect) => write!(f, "osculating conic: {defect}"),
+            Error::TangentPatchAtInfinity { t } => write!(
+                f,
+                "the tangent-developable patch reaches infinity at t = {t}"
             ),
             Error::MeshTooLarge { nt, nu } => {
                 write!(f, "a tessellation with {nt} × {nu} intervals is too large")

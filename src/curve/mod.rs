@@ -10,13 +10,16 @@
 
 mod approx_eq;
 mod bezier;
+mod blossom;
 mod bspline;
 mod conic;
 mod continuity;
 mod form;
 mod frame_elements;
+mod joins;
 mod kernel;
 mod knots;
+mod osculating;
 mod point_curve;
 mod rational_curve;
 mod roots;
@@ -25,11 +28,18 @@ pub use bezier::{BezierCurve, DualBezier, RationalBezier};
 pub use bspline::{BSplineCurve, BezierSegment, DualBSpline, RationalBSpline};
 pub use continuity::{Continuity, geometric_continuity};
 pub use form::CurveForm;
+pub use joins::{
+    G2Continuation, MAX_CONTACT_ORDER, OsculantContact, contact_order, osculant_contact,
+};
 pub use kernel::{Level, MAX_DEGREE, bernstein};
 pub use knots::KnotVector;
+pub use osculating::OsculatingConics;
 pub use point_curve::PointCurve;
 pub use rational_curve::RationalCurve;
 
+pub(crate) use blossom::{
+    check_arguments as check_blossom_arguments, penultimate_polar, span_of_arguments,
+};
 pub(crate) use bspline::assemble_pieces;
 pub(crate) use kernel::binomial;
 pub(crate) use kernel::{bspline_derivatives, de_boor_steps, with_copy};

@@ -195,7 +195,7 @@ pub(crate) fn patch_net<C: CurveForm<Element = Plane>>(
 /// The parameter intervals where the line of regression lies inside the
 /// patch between α and β (see [`cuspidal_intervals`]), from the rows'
 /// Bézier pieces.
-fn cuspidal_in<C: CurveForm<Element = Plane>>(
+pub(crate) fn cuspidal_in<C: CurveForm<Element = Plane>>(
     curve: &C,
     alpha: Plane,
     beta: Plane,

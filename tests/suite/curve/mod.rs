@@ -39,11 +39,14 @@
 mod aliases;
 mod arbitrary_input;
 mod basis;
+mod blossom;
 mod conics;
 mod derivatives;
 mod fixtures;
 mod frames;
 mod invariance;
+mod joins;
+mod osculating;
 mod rewrites;
 mod robustness;
 mod roots;
