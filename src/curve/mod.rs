@@ -8,7 +8,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-mod approx_eq;
+mod curve_eq;
 mod bezier;
 mod blossom;
 mod bspline;

@@ -277,7 +277,7 @@ pub trait PlaneCurve: CurveForm<Element = Plane> {
     /// assert!(u.cuspidal_intervals(x(1.2), x(2.0)).unwrap().is_empty());
     /// ```
     fn cuspidal_intervals(&self, alpha: Plane, beta: Plane) -> Result<Vec<(f64, f64)>, Error> {
-        super::conversion::cuspidal_intervals(self, alpha, beta)
+        super::patch::cuspidal_intervals(self, alpha, beta)
     }
 }
 

@@ -3,7 +3,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-mod approx_eq;
+mod projective_eq;
 mod element;
 mod line;
 mod plane;
@@ -21,7 +21,7 @@ pub use projectivity::Projectivity;
 pub use tolerance::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE, projective_distance};
 pub use wedge::{wedge, wedge_homogeneous};
 
-pub(crate) use approx_eq::{DEFAULT_EPSILON, equal_up_to_factor};
+pub(crate) use projective_eq::{DEFAULT_EPSILON, equal_up_to_factor};
 pub(crate) use tolerance::{is_negligible, rescaled, taming_factor};
 pub(crate) use wedge::wedge_vectors;
 
