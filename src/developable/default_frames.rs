@@ -59,7 +59,7 @@ pub enum Bisector {
 /// ```
 ///
 /// Errors: a control plane at infinity (no bisector), two consecutive
-/// planes that coincide, a sign list of the wrong length, or for
+/// planes that coincide, a per-leg list of the wrong length, or for
 /// [`FrameChoice::Convex`] an `inside` point on a control plane
 /// ([`crate::INCIDENCE_TOLERANCE`]).
 ///

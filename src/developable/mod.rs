@@ -7,8 +7,11 @@
 //! regression and osculating quadratic cones; this module adds what is
 //! specific to surfaces: the orientation of control planes, default frame
 //! planes, the line of regression, the classification, planar sections,
-//! the two-view design helper, G¹ joins and contact checks, the convexity
-//! criterion and the conversion to the tensor-product point form.
+//! the two-view design helper, the convexity criterion, the net of the
+//! tensor-product patch between two reference planes with its checks (base
+//! points, infinity, cuspidal edges; the surface layer wraps it into a
+//! `RationalSurface`), and the same products for point curves (cones,
+//! osculating developables).
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 

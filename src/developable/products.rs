@@ -37,7 +37,7 @@ use crate::projective::{rescaled, wedge_vectors};
 ///
 /// Requires m ≥ 1 (m = 1 gives the single point B₀* ∧ B₁* ∧ γ). The
 /// caller divides the control vectors by one common factor beforehand (see
-/// [`common_scale`]) so that the triple products cannot overflow.
+/// [`common_factor`]) so that the triple products cannot overflow.
 pub(crate) fn section_vectors(b: &[DVec4], gamma: DVec4) -> Vec<DVec4> {
     // γ is used as given: its scale sets the ratio of the two rows of a
     // conversion (eq. 12), which the caller controls.
@@ -63,7 +63,7 @@ pub(crate) fn section_vectors(b: &[DVec4], gamma: DVec4) -> Vec<DVec4> {
 /// ```text
 /// R_l = Σ_{i+j+k=l} C(m−2, i)·C(m−2, j)·C(m−2, k) / C(3m−6, l) · Bᵢ* ∧ Bⱼ₊₁* ∧ Bₖ₊₂*,   l = 0 … 3m−6
 /// ```
-/// (control vectors pre-scaled by one common factor, see [`common_scale`]).
+/// (control vectors pre-scaled by one common factor, see [`common_factor`]).
 pub(crate) fn regression_vectors(b: &[DVec4]) -> Vec<DVec4> {
     let m = b.len() - 1;
     let a = m - 2;
@@ -83,7 +83,7 @@ pub(crate) fn regression_vectors(b: &[DVec4]) -> Vec<DVec4> {
     out
 }
 
-/// The factor that [`common_scale`] divides by: 1 while the largest
+/// The factor that [`common_factor`] divides by: 1 while the largest
 /// modulus s of the control vectors lies in [1e-100, 1e100] (then a triple
 /// product stays within 1e±300 and the documented identities such as
 /// C = U ∧ U′ ∧ γ / m hold with the vectors as given), s otherwise.

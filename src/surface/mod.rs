@@ -2,8 +2,9 @@
 //! developable ([Pottmann & Farin 1995], §5, eq. 12; [notes](crate::math) §4).
 //!
 //! A developable given as a curve of planes converts to a rational
-//! (2m − 2, 1) Bézier or B-spline surface whose u = const lines are the
-//! generators. This module evaluates such surfaces (and any rational
+//! (2m − 2, 1) Bézier or B-spline surface whose t = const lines are the
+//! generators ([`ToTensorProduct`]: the net is computed by the developable
+//! layer, this layer wraps it). This module evaluates such surfaces (and any rational
 //! tensor-product surface of degrees (p, q)):
 //!
 //! * [`RationalSurface`]: the control net of homogeneous points, its

@@ -277,7 +277,7 @@ fn nurbs_full_circle() {
     assert!((circle.point(0.0).unwrap() - circle.point(1.0).unwrap()).length() <= 1e-15 * r);
 }
 
-/// The quarter circle built from its frame points (`MATH.md` §2): the
+/// The quarter circle built from its frame points (`docs/math.md` §2): the
 /// frame of leg (P₀, P₁) with weights 1, 1/√2 is (P₀ + P₁/√2)/(1 + 1/√2).
 /// The curve from frames is the circle, and its frames are the given ones.
 #[test]

@@ -533,7 +533,7 @@ proptest! {
 /// it is the Bézier conversion of that span (extracted with
 /// `segment(a, b)`) divided by h, S(a + s·h, u) = `S_span`(s, u)/h, for all
 /// u — the rows have constant weight signs over the domain, so both
-/// conversions orient them alike (`MATH.md` §4: the span factor h).
+/// conversions orient them alike (`docs/math.md` §4: the span factor h).
 fn check_per_span(c: &DualBSpline, seeds: &ReferenceSeeds) -> Result<(), TestCaseError> {
     let (alpha, beta, s) = patch(c, seeds)?;
     let m = c.degree();

@@ -1,4 +1,4 @@
-//! Analytic fixtures of developables in dual form (`MATH.md` §3–5,
+//! Analytic fixtures of developables in dual form (`docs/math.md` §3–5,
 //! Pottmann & Farin 1995 §4–5):
 //!
 //! * the tangent surface of the twisted cubic (t, t², t³) — its osculating

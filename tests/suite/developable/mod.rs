@@ -1,4 +1,4 @@
-//! Developables in dual form (`src/developable`, `MATH.md` §3–5, Pottmann &
+//! Developables in dual form (`src/developable`, `docs/math.md` §3–5, Pottmann &
 //! Farin 1995 §4–5):
 //!
 //! * `properties`: random dual Bézier and dual B-spline curves of degree

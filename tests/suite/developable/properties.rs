@@ -23,7 +23,7 @@ use crate::support::*;
 
 /// The number of tangent planes through a point P (roots of P·U(t) in the
 /// open domain) is at most the number of sign changes of P·Dᵢ over the
-/// normalized control planes (`MATH.md` §3), whatever their signs. Each
+/// normalized control planes (`docs/math.md` §3), whatever their signs. Each
 /// reported root is a genuine one.
 fn check_variation_diminishing<C: PlaneCurve>(c: &C, p: DVec4) -> Result<(), TestCaseError> {
     let p = point(p);
@@ -74,7 +74,7 @@ proptest! {
 
 /// R(t) of `line_of_regression` against the points of regression. For a
 /// dual Bézier, R(t) is exactly ± the wedge of the three planes of the
-/// antepenultimate de Casteljau step (the multilinear formula of `MATH.md`
+/// antepenultimate de Casteljau step (the multilinear formula of `docs/math.md`
 /// §3 summed out), so the common factor has modulus 1.
 fn check_bezier_regression(c: &DualBezier) -> Result<(), TestCaseError> {
     let m = c.degree();
@@ -180,7 +180,7 @@ fn planar_frame(gamma: Plane) -> [DVec4; 3] {
 }
 
 /// `section(γ)`: C(t) lies in γ and on the generator at t; C is one common
-/// factor ±1/m times U ∧ U′ ∧ γ (`U_l` ∧ `U_r` = U ∧ U′/m, `MATH.md` §4; the
+/// factor ±1/m times U ∧ U′ ∧ γ (`U_l` ∧ `U_r` = U ∧ U′/m, `docs/math.md` §4; the
 /// span factor h for B-splines); C is the envelope of the planar dual curve
 /// of the section lines (intersection property): with points P₀, P₁, P₂
 /// spanning γ, a line of γ that is the trace of the plane V has

@@ -344,7 +344,7 @@ fn plane_at_infinity_as_reference() {
 
 #[test]
 fn regression_curve_with_a_zero_bezier_point() {
-    // R₁ = B₀∧B₁∧B₃/3 for m = 3 (MATH.md §3): when B₃ contains the first
+    // R₁ = B₀∧B₁∧B₃/3 for m = 3 (docs/math.md §3): when B₃ contains the first
     // generator B₀ ∩ B₁, the Bézier point R₁ vanishes (R′(0) ∥ R(0): a cusp
     // of the line of regression at t = 0). The points of regression are all
     // defined, but the curve type cannot hold a zero control vector: with

@@ -165,7 +165,7 @@ impl Developable for DualBSpline {
 }
 
 /// The plane vectors M⁻ᵀ·Dᵢ (the image of a curve of planes under M, by
-/// the definition of `MATH.md` §1, with no rescaling).
+/// the definition of `docs/math.md` §1, with no rescaling).
 pub fn mapped_planes(control: &[DVec4], map: &Projectivity) -> Vec<DVec4> {
     let m = map.inverse_transpose();
     control.iter().map(|v| m * *v).collect()
