@@ -114,7 +114,8 @@ impl Projectivity {
             * unit.z_axis.length()
             * unit.w_axis.length();
         let det = unit.determinant();
-        let scaled_det = det / scale;
+        // A zero column makes both zero: report 0, not 0/0.
+        let scaled_det = if scale > 0.0 { det / scale } else { 0.0 };
         if !(scaled_det.abs() > DEPENDENCE_TOLERANCE) || !det.is_finite() {
             return Err(Error::SingularMatrix { scaled_det });
         }
