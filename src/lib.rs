@@ -75,6 +75,8 @@ mod curve;
 mod design;
 mod developable;
 mod error;
+#[cfg(test)]
+mod fixtures;
 mod projective;
 mod surface;
 

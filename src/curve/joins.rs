@@ -493,22 +493,9 @@ mod tests {
     use super::*;
     use crate::{BezierCurve, Continuity, DualBezier, geometric_continuity};
 
-    fn cubic() -> BezierCurve {
-        BezierCurve::from_weighted(
-            &[
-                DVec3::ZERO,
-                DVec3::X,
-                DVec3::new(2.0, 1.0, 0.0),
-                DVec3::new(2.0, 3.0, 1.0),
-            ],
-            &[1.0, 2.0, 0.5, 1.0],
-        )
-        .unwrap()
-    }
-
     #[test]
     fn g2_joins_of_every_shift_are_g2_and_generically_not_g3() {
-        let c = cubic();
+        let c = crate::fixtures::rational_cubic();
         for degree in [2, 3, 5] {
             for join in [
                 G2Continuation::new(1.0),
@@ -538,7 +525,7 @@ mod tests {
     #[test]
     fn same_degree_unit_ratio_is_c2() {
         // ρ = 1, m = m′, no shifts: the de Casteljau extrapolation (C²).
-        let c = cubic();
+        let c = crate::fixtures::rational_cubic();
         let [c0, c1, c2] = c.g2_continuation(3, G2Continuation::new(1.0)).unwrap();
         let b = c.control_vectors();
         assert_eq!(c0.vector(), b[3]);
@@ -548,7 +535,7 @@ mod tests {
 
     #[test]
     fn bad_arguments_are_errors() {
-        let c = cubic();
+        let c = crate::fixtures::rational_cubic();
         assert!(c.g2_continuation(1, G2Continuation::new(1.0)).is_err());
         assert!(c.g2_continuation(3, G2Continuation::new(0.0)).is_err());
         assert!(

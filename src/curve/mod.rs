@@ -8,12 +8,12 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-mod curve_eq;
 mod bezier;
 mod blossom;
 mod bspline;
 mod conic;
 mod continuity;
+mod curve_eq;
 mod form;
 mod frame_elements;
 mod joins;

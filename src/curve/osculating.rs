@@ -463,26 +463,11 @@ impl RationalBSpline<Plane> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{
-        BezierCurve, Continuity, DualBezier, PlaneCurve, PointCurve, geometric_continuity,
-    };
-
-    fn cubic() -> BezierCurve {
-        BezierCurve::from_weighted(
-            &[
-                DVec3::ZERO,
-                DVec3::X,
-                DVec3::new(2.0, 1.0, 0.0),
-                DVec3::new(2.0, 3.0, 1.0),
-            ],
-            &[1.0, 2.0, 0.5, 1.0],
-        )
-        .unwrap()
-    }
+    use crate::{Continuity, DualBezier, PlaneCurve, PointCurve, geometric_continuity};
 
     #[test]
     fn members_osculate_and_differ() {
-        let c = cubic();
+        let c = crate::fixtures::rational_cubic();
         let (head, _) = c.split(0.35).unwrap();
         let family = c.osculating_conics(0.35).unwrap();
         for (mu, nu) in [(0.0, 0.0), (1.0, 0.0), (0.0, -2.0), (5.0, 3.0)] {
@@ -499,7 +484,7 @@ mod tests {
 
     #[test]
     fn touching_is_unique_and_checked() {
-        let c = cubic();
+        let c = crate::fixtures::rational_cubic();
         let family = c.osculating_conics(0.5).unwrap();
         let osc = c.osculating_plane(0.5).unwrap();
         let k = family.member(0.4, -0.7).unwrap();

@@ -487,19 +487,9 @@ mod tests {
     use super::*;
     use crate::Plane;
 
-    fn twisted() -> DualBezier {
-        DualBezier::new(vec![
-            DVec4::new(0.0, 0.0, -1.0, 0.0),
-            DVec4::new(0.0, 1.0, -1.0, 0.0),
-            DVec4::new(-1.0, 2.0, -1.0, 0.0),
-            DVec4::new(-3.0, 3.0, -1.0, 1.0),
-        ])
-        .unwrap()
-    }
-
     #[test]
     fn the_conic_at_t0_lies_in_the_tangent_plane_and_on_the_generators() {
-        let u = twisted();
+        let u = crate::fixtures::twisted_cubic_planes();
         for t0 in [0.0, 0.3, 1.0] {
             let k = tangent_plane_conic(&u, t0).unwrap();
             let plane: Plane = u.tangent_plane(t0).unwrap();

@@ -505,16 +505,6 @@ mod tests {
     use super::*;
     use crate::ToTensorProduct;
 
-    fn twisted_cubic() -> DualBezier {
-        DualBezier::new(vec![
-            DVec4::new(0.0, 0.0, -1.0, 0.0),
-            DVec4::new(0.0, 1.0, -1.0, 0.0),
-            DVec4::new(-1.0, 2.0, -1.0, 0.0),
-            DVec4::new(-3.0, 3.0, -1.0, 1.0),
-        ])
-        .unwrap()
-    }
-
     #[test]
     fn division_by_a_linear_factor_is_exact_for_a_product() {
         let q = [
@@ -541,7 +531,7 @@ mod tests {
 
     #[test]
     fn a_generator_outside_the_domain_lowers_the_degree() {
-        let u = twisted_cubic();
+        let u = crate::fixtures::twisted_cubic_planes();
         // Planes through the generators at t = 1.5 and t = −0.5, each with a
         // far point off the surface.
         let through = |t: f64, extra: DVec4| {
@@ -607,7 +597,7 @@ mod tests {
 
     #[test]
     fn shared_generator_is_refused() {
-        let u = twisted_cubic();
+        let u = crate::fixtures::twisted_cubic_planes();
         // Two planes through the generator at t = 0.5.
         let t = 0.5;
         let c = DVec4::new(t, t * t, t * t * t, 1.0);

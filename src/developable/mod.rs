@@ -16,10 +16,10 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 mod classify;
-mod patch;
 mod convexity;
 mod default_frames;
 mod orient;
+mod patch;
 mod plane_curve;
 mod point_developables;
 mod products;
@@ -27,15 +27,15 @@ mod section;
 mod svd;
 
 pub(crate) use classify::classify;
-pub(crate) use patch::cuspidal_in;
 pub(crate) use convexity::convexity_criterion;
+pub(crate) use patch::cuspidal_in;
 pub(crate) use products::{Piece, common_factor, section_vectors};
 
 pub use classify::{CLASSIFICATION_TOLERANCE, Classification, DevelopableKind};
-pub use patch::Conversion;
-pub(crate) use patch::{PatchNet, patch_net};
 pub use default_frames::{Bisector, FrameChoice, default_frame_planes};
 pub use orient::{Orientation, orient_planes};
+pub use patch::Conversion;
+pub(crate) use patch::{PatchNet, patch_net};
 pub use plane_curve::PlaneCurve;
 pub use point_developables::PointCurveDevelopables;
 pub use section::two_view_traces;

@@ -3,11 +3,11 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-mod projective_eq;
 mod element;
 mod line;
 mod plane;
 mod point;
+mod projective_eq;
 mod projectivity;
 mod tolerance;
 mod wedge;

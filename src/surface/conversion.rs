@@ -118,25 +118,13 @@ mod tests {
     use super::*;
     use crate::{DualBSpline, DualBezier};
 
-    /// The osculating planes of the twisted cubic (t, t², t³), t ∈ [0, 1]:
-    /// its point of regression at t is (t, t², t³), at x = t.
-    fn twisted_cubic() -> DualBezier {
-        DualBezier::new(vec![
-            DVec4::new(0.0, 0.0, -1.0, 0.0),
-            DVec4::new(0.0, 1.0, -1.0, 0.0),
-            DVec4::new(-1.0, 2.0, -1.0, 0.0),
-            DVec4::new(-3.0, 3.0, -1.0, 1.0),
-        ])
-        .unwrap()
-    }
-
     fn x_plane(x: f64) -> Plane {
         Plane::from_equation(1.0, 0.0, 0.0, -x).unwrap()
     }
 
     #[test]
     fn cuspidal_intervals_of_the_tangent_surface_of_the_twisted_cubic() {
-        let u = twisted_cubic();
+        let u = crate::fixtures::twisted_cubic_planes();
         // Every generator crosses x = t between x = −1 and x = 2.
         assert_eq!(
             u.cuspidal_intervals(x_plane(-1.0), x_plane(2.0)).unwrap(),
