@@ -21,6 +21,16 @@
 //!    of kind, degrees, the largest scale-free |K| and the largest distance
 //!    of sampled points from their tangent planes, and OBJ meshes written to
 //!    the folder given as the first argument (default `out/meshes`).
+//! 7. Design constructions (§2, §3, §5), each run once on built-in data
+//!    with one checked figure: a direct (2, 1) patch of the cone from two
+//!    Hermite ends, a reduced-degree patch between two tangent planes of
+//!    the twisted cubic's tangent surface, a trimmed cone patch, the
+//!    section blossom against the section's own blossom, a conic in a
+//!    tangent plane of the tangent surface and the cubic developable
+//!    through two of them, the osculating conic touching a given line at a
+//!    given point, a G² continuation, the cone and the cylinder over a
+//!    circle, the tangent developable of the twisted cubic and a
+//!    developable designed from its traces in two views.
 
 use developable::prelude::*;
 use developable::projective_distance;
@@ -216,6 +226,7 @@ fn main() -> Result<(), Error> {
     r.check("|U(t)·X| / (‖U‖‖X‖) at the roots", residual, 1e-14);
 
     developables(&mut r, &cubic, &u)?;
+    design(&mut r, &cubic)?;
 
     if r.failed > 0 {
         eprintln!("{} check(s) failed", r.failed);
@@ -484,5 +495,314 @@ fn write_mesh(surface: &RationalSurface, name: &str, folder: &str) -> Result<(),
         eprintln!("cannot write {path}: {e}");
         std::process::exit(1);
     }
+    Ok(())
+}
+
+/// Section 7: every design construction once on built-in data, with one
+/// checked figure each.
+fn design(r: &mut Report, cubic: &BezierCurve) -> Result<(), Error> {
+    println!("7. design constructions (§2, §3, §5)");
+    let pl = |a, b, c, d| Plane::from_equation(a, b, c, d);
+    let w = std::f64::consts::FRAC_1_SQRT_2;
+    let c = |t: f64| DVec3::new(t, t * t, t * t * t);
+    let dc = |t: f64| DVec3::new(1.0, 2.0 * t, 3.0 * t * t);
+    // The osculating planes V(t) = (−3t², 3t, −1, t³) of the twisted cubic,
+    // and the same family as a dual cubic over [0, 1].
+    let osc = |t: f64| DVec4::new(-3.0 * t * t, 3.0 * t, -1.0, t * t * t);
+    let tangent = DualBezier::new(vec![
+        DVec4::new(0.0, 0.0, -1.0, 0.0),
+        DVec4::new(0.0, 1.0, -1.0, 0.0),
+        DVec4::new(-1.0, 2.0, -1.0, 0.0),
+        DVec4::new(-3.0, 3.0, -1.0, 1.0),
+    ])?;
+    // The quarter cone x² + y² = z², θ ∈ [0, π/2], as in section 6.
+    let cone = DualBezier::new(vec![
+        DVec4::new(1.0, 0.0, -1.0, 0.0),
+        DVec4::new(w, w, -w, 0.0),
+        DVec4::new(0.0, 1.0, -1.0, 0.0),
+    ])?;
+    let off_cone = |p: DVec3| (p.x.hypot(p.y) - p.z.abs()).abs();
+    let grid = |nt: usize, nu: usize| {
+        (0..=nt)
+            .flat_map(move |i| (0..=nu).map(move |j| (i as f64 / nt as f64, j as f64 / nu as f64)))
+    };
+    let order_name = |k: Option<usize>| k.map_or("none".to_string(), |k| k.to_string());
+
+    // Direct (2, 1) patch from the cone's generators and tangent planes at
+    // θ = 0 and θ = π/2, between α: z = 1 and β: 2z = x + 3. They meet in
+    // the line x = −1, z = 1 of the cone's tangent plane x + z = 0 (outside
+    // the patch), so the patch is the cone itself.
+    let (alpha, beta) = (pl(0.0, 0.0, 1.0, -1.0)?, pl(-1.0, 0.0, 2.0, -3.0)?);
+    let (start, end) = (
+        HermiteEnd::of_curve(&cone, 0.0)?,
+        HermiteEnd::of_curve(&cone, 1.0)?,
+    );
+    let s = direct_patch(alpha, beta, start, end)?;
+    let mut worst = s.developability_defect()?;
+    for (t, u) in grid(40, 8) {
+        worst = worst.max(off_cone(s.point(t, u)?));
+    }
+    r.check(
+        &format!(
+            "direct {:?} cone patch: developability, off x²+y²=z²",
+            s.degrees()
+        ),
+        worst,
+        1e-14,
+    );
+
+    // Reduced degree: the tangent planes U(2), U(3) of the twisted cubic's
+    // tangent surface (outside [0, 1], both on one side of the cuspidal
+    // edge) as reference planes. Each row loses the double base point of
+    // its generator: a (2, 1) patch instead of (4, 1).
+    let (alpha, beta) = (
+        Plane::from_homogeneous(osc(2.0))?,
+        Plane::from_homogeneous(osc(3.0))?,
+    );
+    let reduced = to_tensor_product_reduced(&tangent, alpha, beta)?;
+    let (_, dist) = measure(&reduced.surface, &tangent)?;
+    let degrees = reduced.surface.degrees();
+    r.check(
+        &format!("reduced patch in U(2), U(3): degree {degrees:?}, off U(t) / L"),
+        if degrees == (2, 1) {
+            dist
+        } else {
+            f64::INFINITY
+        },
+        1e-14,
+    );
+
+    // Trimmed: the cone patch between z = 0.5 and z = 2 cut along the
+    // graphs u₀(t) = 0.1 + 0.3t and u₁(t) = 0.9B₀²(t) + 0.5B₁²(t) + 0.8B₂²(t).
+    let patch = cone.to_tensor_product(pl(0.0, 0.0, 1.0, -0.5)?, pl(0.0, 0.0, 1.0, -2.0)?)?;
+    let u0 = ScalarBezier::new(vec![0.1, 0.4])?;
+    let u1 = ScalarBezier::new(vec![0.9, 0.5, 0.8])?;
+    let trimmed = trimmed_patch(&patch, &u0, &u1)?;
+    let mut worst = 0.0_f64;
+    for (t, v) in grid(40, 8) {
+        worst = worst.max(off_cone(trimmed.point(t, v)?));
+    }
+    for t in samples(40) {
+        worst = worst.max((trimmed.point(t, 0.0)? - patch.point(t, u0.eval(t)?)?).length());
+        worst = worst.max((trimmed.point(t, 1.0)? - patch.point(t, u1.eval(t)?)?).length());
+    }
+    r.check(
+        &format!(
+            "trimmed {:?} cone patch: off the cone, edges − S(t, uⱼ)",
+            trimmed.degrees()
+        ),
+        worst,
+        1e-13,
+    );
+
+    // Section blossom (eq. 13) against the blossom of the section curve,
+    // relative, up to the section's sign.
+    let gamma = pl(0.2, 0.3, 1.0, -0.5)?;
+    let section = tangent.section(gamma)?;
+    let mut worst = 0.0_f64;
+    for args in [
+        [0.1, 0.4, 0.6, 0.9],
+        [0.0, 0.0, 1.0, 1.0],
+        [0.3; 4],
+        [-0.5, 0.2, 1.1, 2.0],
+    ] {
+        let a = developable::section_blossom(&tangent, gamma, &args)?;
+        let b = section.blossom(&args)?;
+        worst = worst.max((a - b).length().min((a + b).length()) / b.length());
+    }
+    r.check(
+        "section blossom − blossom of the section (relative, ±)",
+        worst,
+        1e-14,
+    );
+
+    // The conic of the tangent surface in its tangent plane U(¼): its
+    // points lie in U(¼) and K(s) on the generator c(s) + λ·c′(s).
+    let t0 = 0.25;
+    let k = developable::tangent_plane_conic(&tangent, t0)?;
+    let plane = tangent.tangent_plane(t0)?;
+    let mut worst = 0.0_f64;
+    for s in samples(40) {
+        let x = k.point(s)?;
+        let off_plane = plane
+            .signed_distance(Point::from_cartesian(x)?)
+            .map_or(f64::INFINITY, f64::abs);
+        let off_generator = (x - c(s)).cross(dc(s)).length() / dc(s).length();
+        worst = worst.max(off_plane).max(off_generator);
+    }
+    r.check(
+        "conic in the tangent plane U(¼): off U(¼), off c + λ·c′",
+        worst,
+        1e-14,
+    );
+
+    // The cubic developable through the conics in U(0.2) and U(0.7) has
+    // the twisted cubic as its line of regression.
+    let (k1, k2) = (
+        developable::tangent_plane_conic(&tangent, 0.2)?,
+        developable::tangent_plane_conic(&tangent, 0.7)?,
+    );
+    let through = developable::cubic_developable_through_conics(
+        &k1,
+        &k2,
+        &developable::ConicJoin::default(),
+    )?;
+    let mut worst = 0.0_f64;
+    for t in samples(40) {
+        worst = worst.max((through.line_of_regression.point(t)? - c(t)).length());
+    }
+    r.check(
+        "cubic developable through two conics: regression − c(t)",
+        worst,
+        1e-13,
+    );
+
+    // The osculating conic of c at t = ½ that touches the line ℓ through
+    // A = (1, 1, 7/8) with direction (0, 1, 3/2), both in the osculating
+    // plane: second-order contact with c, its end at A with tangent ℓ.
+    let a = DVec3::new(1.0, 1.0, 0.875);
+    let dir = DVec3::new(0.0, 1.0, 1.5);
+    let ell = Line::from_points(Point::from_cartesian(a)?, Point::from_cartesian(a + dir)?)
+        .expect("two distinct points");
+    let conic = cubic
+        .osculating_conics(0.5)?
+        .touching(Point::from_cartesian(a)?, ell)?;
+    let (head, _) = cubic.split(0.5)?;
+    let order = contact_order(&head, &conic, 4);
+    let g2 = geometric_continuity(&head, &conic);
+    let [at, d_at, _, _] = conic.cartesian_derivatives(1.0)?;
+    let miss = (at - a)
+        .length()
+        .max(d_at.normalize().cross(dir.normalize()).length());
+    r.check(
+        &format!(
+            "conic touching ℓ at A ({g2:?}, order {}): end, tangent",
+            order_name(order)
+        ),
+        if order == Some(2) && g2 == Continuity::G2 {
+            miss
+        } else {
+            f64::INFINITY
+        },
+        1e-13,
+    );
+
+    // A G² continuation of the osculating planes at t = 1 by a dual cubic
+    // (ratio 0.8, shift 0.3, weight −0.2, a free fourth plane).
+    let join = G2Continuation {
+        ratio: 0.8,
+        shift: 0.3,
+        weight: -0.2,
+    };
+    let [c0, c1, c2] = tangent.g2_continuation(3, join)?;
+    let next = DualBezier::new(vec![
+        c0.vector(),
+        c1.vector(),
+        c2.vector(),
+        DVec4::new(-6.0, 3.0, -1.0, 4.0),
+    ])?;
+    let order = contact_order(&tangent, &next, 4);
+    r.check(
+        &format!(
+            "G² continuation: contact order {}, orders short of 2",
+            order_name(order)
+        ),
+        order.map_or(3, |k| 2_usize.saturating_sub(k)) as f64,
+        0.0,
+    );
+
+    // A quarter circle of radius R in z = R (weights 1, 1/√2, 1). The cone
+    // over it from the origin is x² + y² = z², the cylinder over it ∥ z is
+    // x² + y² = R²; both cut z = R in the circle, parameter by parameter.
+    let radius = 1.5;
+    let circle = BezierCurve::from_weighted(
+        &[
+            DVec3::new(radius, 0.0, radius),
+            DVec3::new(radius, radius, radius),
+            DVec3::new(0.0, radius, radius),
+        ],
+        &[1.0, w, 1.0],
+    )?;
+    let level = pl(0.0, 0.0, 1.0, -radius)?;
+    let over = circle.projecting_cone(Point::ORIGIN)?;
+    let cut = over.section(level)?;
+    let mut worst = 0.0_f64;
+    for t in samples(40) {
+        worst = worst.max((cut.point(t)? - circle.point(t)?).length() / radius);
+        // A tangent plane (a, b, c, d) of x² + y² = z²: a² + b² = c², d = 0.
+        let v = over.eval_homogeneous(t)?;
+        let v = v / v.length();
+        worst = worst
+            .max((v.x * v.x + v.y * v.y - v.z * v.z).abs())
+            .max(v.w.abs());
+    }
+    r.check(
+        "cone over the circle: section − circle, planes off cone",
+        worst,
+        1e-14,
+    );
+    let cyl = developable::cylinder(&circle, DVec3::Z)?;
+    let cut = cyl.section(level)?;
+    let mut worst = 0.0_f64;
+    for t in samples(40) {
+        worst = worst.max((cut.point(t)? - circle.point(t)?).length() / radius);
+        // A tangent plane of x² + y² = R²: c = 0 and |d| = R·√(a² + b²).
+        let v = cyl.eval_homogeneous(t)?;
+        let v = v / v.length();
+        worst = worst
+            .max(v.z.abs())
+            .max((v.w.abs() / v.x.hypot(v.y) - radius).abs() / radius);
+    }
+    r.check(
+        "cylinder over the circle: section − circle, planes off it",
+        worst,
+        1e-14,
+    );
+
+    // The tangent developable of the twisted cubic in point form.
+    let h = 0.5;
+    let s = developable::tangent_developable(cubic, h)?;
+    let mut worst = 0.0_f64;
+    for (t, u) in grid(40, 8) {
+        worst = worst.max((s.point(t, u)? - (c(t) + u * h * dc(t))).length());
+    }
+    r.check(
+        &format!(
+            "tangent developable {:?}: S(t, u) − (c + u·h·c′)",
+            s.degrees()
+        ),
+        worst,
+        1e-14,
+    );
+
+    // The cone designed from two views: the traces of its control and
+    // frame planes in α: z = 0.5 and β: z = 2 give back its tangent planes.
+    let (alpha, beta) = (pl(0.0, 0.0, 1.0, -0.5)?, pl(0.0, 0.0, 1.0, -2.0)?);
+    let traces = |v: DVec4| -> Result<(Line, Line), Error> {
+        let e = Plane::from_homogeneous(v)?;
+        let trace =
+            |reference| Line::from_planes(e, reference).expect("no plane of the cone is z = const");
+        Ok((trace(alpha), trace(beta)))
+    };
+    let b = cone.control_vectors();
+    let control = b
+        .iter()
+        .map(|v| traces(*v))
+        .collect::<Result<Vec<_>, _>>()?;
+    let frames = b
+        .windows(2)
+        .map(|v| traces(v[0] + v[1]))
+        .collect::<Result<Vec<_>, _>>()?;
+    let designed = developable::developable_from_traces(alpha, beta, &control, &frames)?;
+    let mut worst = 0.0_f64;
+    for t in samples(40) {
+        let (v, u) = (designed.eval_homogeneous(t)?, cone.eval_homogeneous(t)?);
+        worst = worst.max(projective_distance(v, u));
+    }
+    r.check(
+        "cone from its two-view traces: tangent planes − U(t)",
+        worst,
+        1e-14,
+    );
     Ok(())
 }
