@@ -15,18 +15,27 @@ use glam::{DVec3, DVec4};
 use crate::error::{Argument, ReferencePlane, TwoViewDefect};
 use crate::projective::wedge_vectors;
 use crate::{
-    BezierCurve, DEPENDENCE_TOLERANCE, DualBezier, Element, Error, Line, MAX_DEGREE, Plane, Point,
-    PointCurveDevelopables, RationalCurve, RationalSurface,
+    CurveForm, DEPENDENCE_TOLERANCE, DualBezier, Element, Error, KnotVector, Line, MAX_DEGREE,
+    Plane, Point, PointCurveDevelopables, RationalCurve, RationalSurface,
 };
 
-/// The tangent developable of a rational Bézier curve C of degree n ≥ 2 in
-/// point form: the rational (n, 1) Bézier surface whose rows are the curve
-/// X(t) and the curve X(t) + h·X′(t) of points on its tangents,
+/// The tangent developable of a rational Bézier or B-spline curve C of
+/// degree n ≥ 2 in point form: the rational (n, 1) surface whose rows are
+/// the curve X(t) and the curve X(t) + h·X′(t) of points on its tangents,
 ///
 /// ```text
 /// S(t, u) = X(t) + u·h·X′(t),   rows  Bᵢ  and  Bᵢ + h·Eᵢ,
-/// Eᵢ = (i/n)·Δᵢ₋₁ + (1 − i/n)·Δᵢ,   Δᵢ = n·(Bᵢ₊₁ − Bᵢ)   (X′ raised to degree n)
+/// Eᵢ = (i/n)·Δᵢ₋₁ + (1 − i/n)·Δᵢ,   Δᵢ = n·(Bᵢ₊₁ − Bᵢ)/(t₁ − t₀)   (X′ raised to degree n)
+/// knot of multiplicity μ in C  →  μ + 1 in the surface (X′ is C^(n − 1 − μ))
 /// ```
+///
+/// with Bᵢ the Bézier points of each span [t₀, t₁] (for a Bézier curve the
+/// one span [0, 1], and the net is B and B + h·E). A B-spline is
+/// converted span by span and joined over the clamped knot vector with
+/// every interior knot once more than in C: X is C^(n − μ) there but
+/// X + h·X′ only C^(n − 1 − μ), so the first row is C with that knot
+/// inserted (the same curve) and the second has degree n and
+/// multiplicity n − (n − 1 − μ) = μ + 1.
 ///
 /// In Cartesian terms, with X = (w·c, w),
 /// S = c + (u·h·w / (w + u·h·w′))·c′: each line t = const is the tangent
@@ -37,10 +46,11 @@ use crate::{
 /// X + h·X′ is the finite point c + h·c′). The dual description is
 /// [`PointCurveDevelopables::osculating_developable`] (degree 3n − 6).
 ///
-/// Errors: n < 2, h zero or not finite, a zero row vector, and
-/// [`Error::TangentPatchAtInfinity`] where the patch u ∈ [0, 1] reaches
-/// infinity (a row's weight vanishes at some t, or the two rows' weights
-/// have opposite signs, so w + u·h·w′ vanishes between them).
+/// Errors: n < 2, h zero or not finite, a zero row vector, an interior
+/// knot of multiplicity n ([`Error::GeneratorJump`]: the tangent jumps),
+/// and [`Error::TangentPatchAtInfinity`] where the patch u ∈ [0, 1]
+/// reaches infinity (a row's weight vanishes at some t, or the two rows'
+/// weights have opposite signs, so w + u·h·w′ vanishes between them).
 ///
 /// ```
 /// use developable::prelude::*;
@@ -55,7 +65,29 @@ use crate::{
 /// let expected = DVec3::new(t, t * t, t * t * t) + u * 0.5 * DVec3::new(1.0, 2.0 * t, 3.0 * t * t);
 /// assert!((s.point(t, u).unwrap() - expected).length() < 1e-15);
 /// ```
-pub fn tangent_developable(curve: &BezierCurve, length: f64) -> Result<RationalSurface, Error> {
+///
+/// A polynomial cubic B-spline over [0, 2] with a simple knot at 1: the
+/// surface has the knot twice, and S = c + u·h·c′ on both spans.
+///
+/// ```
+/// use developable::prelude::*;
+/// use developable::tangent_developable;
+/// use glam::DVec3;
+/// let knots = KnotVector::new(3, vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0, 2.0]).unwrap();
+/// let c = RationalBSpline::<Point>::from_weighted(knots, &[DVec3::ZERO, DVec3::X,
+///     DVec3::new(1.0, 1.0, 0.0), DVec3::new(0.0, 1.0, 1.0), DVec3::ONE], &[1.0; 5]).unwrap();
+/// let s = tangent_developable(&c, 0.25).unwrap();
+/// assert_eq!((s.degrees(), s.knots_t().multiplicity(1.0)), ((3, 1), 2));
+/// for t in [0.3, 1.0, 1.6] {
+///     // Weights 1: the homogeneous derivative is (c′, 0).
+///     let expected = c.point(t).unwrap() + 0.7 * 0.25 * c.derivative(t, 1).unwrap().truncate();
+///     assert!((s.point(t, 0.7).unwrap() - expected).length() < 1e-14);
+/// }
+/// ```
+pub fn tangent_developable<C: CurveForm<Element = Point>>(
+    curve: &C,
+    length: f64,
+) -> Result<RationalSurface, Error> {
     let n = curve.degree();
     if n < 2 {
         return Err(Error::Degree {
@@ -70,26 +102,61 @@ pub fn tangent_developable(curve: &BezierCurve, length: f64) -> Result<RationalS
             value: length,
         });
     }
-    let b = curve.control_vectors();
-    let nf = n as f64;
-    let delta: Vec<DVec4> = b.windows(2).map(|w| nf * (w[1] - w[0])).collect();
-    let second: Vec<DVec4> = (0..=n)
-        .map(|i| {
-            let f = i as f64 / nf;
-            let mut e = DVec4::ZERO;
-            if i > 0 {
-                e += f * delta[i - 1];
-            }
-            if i < n {
-                e += (1.0 - f) * delta[i];
-            }
-            b[i] + length * e
-        })
+    let (ta, tb) = curve.domain();
+    let interior: Vec<(f64, usize)> = curve
+        .knot_vector()
+        .distinct()
+        .into_iter()
+        .filter(|&(value, _)| value > ta && value < tb)
         .collect();
-    let row = BezierCurve::new(second.clone())?;
-    for r in [curve, &row] {
-        match r.roots(Plane::AT_INFINITY) {
-            None => return Err(Error::TangentPatchAtInfinity { t: 0.0 }),
+    if let Some(&(knot, _)) = interior.iter().find(|&&(_, mu)| mu >= n) {
+        return Err(Error::GeneratorJump { knot });
+    }
+    let nf = n as f64;
+    let (mut first, mut second) = (Vec::new(), Vec::new());
+    curve.visit_bezier_pieces(&mut |lo, hi, b| {
+        // h·X′ on the span: the piece's derivative over [0, 1] / (hi − lo).
+        let h = length / (hi - lo);
+        let delta: Vec<DVec4> = b.windows(2).map(|w| nf * (w[1] - w[0])).collect();
+        let row: Vec<DVec4> = (0..=n)
+            .map(|i| {
+                let f = i as f64 / nf;
+                let mut e = DVec4::ZERO;
+                if i > 0 {
+                    e += f * delta[i - 1];
+                }
+                if i < n {
+                    e += (1.0 - f) * delta[i];
+                }
+                b[i] + h * e
+            })
+            .collect();
+        first.push(b.to_vec());
+        second.push(row);
+    });
+    let mut knots = vec![ta; n + 1];
+    for &(value, mu) in &interior {
+        knots.extend(std::iter::repeat_n(value, mu + 1));
+    }
+    knots.extend(std::iter::repeat_n(tb, n + 1));
+    let knots = KnotVector::new(n, knots)?;
+    let join = |pieces: Vec<Vec<DVec4>>| -> Result<Vec<DVec4>, Error> {
+        if pieces.len() == 1 {
+            // One span: the Bézier points are the control vectors.
+            Ok(pieces.into_iter().next().unwrap_or_default())
+        } else {
+            let raw: Vec<&[DVec4]> = pieces.iter().map(Vec::as_slice).collect();
+            crate::curve::assemble_pieces(&knots, &raw)
+        }
+    };
+    let (b, second) = (join(first)?, join(second)?);
+    let row = C::assemble::<Point>(knots.clone(), second.clone())?;
+    for roots in [
+        curve.roots(Plane::AT_INFINITY),
+        row.roots(Plane::AT_INFINITY),
+    ] {
+        match roots {
+            None => return Err(Error::TangentPatchAtInfinity { t: ta }),
             Some(roots) if !roots.is_empty() => {
                 return Err(Error::TangentPatchAtInfinity { t: roots[0] });
             }
@@ -97,9 +164,10 @@ pub fn tangent_developable(curve: &BezierCurve, length: f64) -> Result<RationalS
         }
     }
     if b[0].w * second[0].w < 0.0 {
-        return Err(Error::TangentPatchAtInfinity { t: 0.0 });
+        return Err(Error::TangentPatchAtInfinity { t: ta });
     }
-    RationalSurface::from_bezier_net(b.iter().zip(&second).map(|(p, q)| vec![*p, *q]).collect())
+    let net = b.iter().zip(&second).map(|(p, q)| vec![*p, *q]).collect();
+    RationalSurface::new(knots, KnotVector::bezier(1)?, net)
 }
 
 /// The cylinder over a curve of points in the direction d: the projecting
@@ -248,7 +316,89 @@ pub fn developable_from_traces(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{PlaneCurve, PointCurve};
+    use crate::{BezierCurve, PlaneCurve, PointCurve, RationalBSpline};
+
+    fn bspline_curve() -> RationalBSpline<Point> {
+        let knots =
+            KnotVector::new(3, vec![-1.0, -0.5, 0.0, 0.5, 1.2, 1.2, 2.0, 2.5, 3.0, 3.5]).unwrap();
+        let p = [
+            DVec4::new(0.0, 0.0, 0.0, 1.0),
+            DVec4::new(1.0, 0.2, 0.0, 1.2),
+            DVec4::new(1.5, 1.0, 0.3, 0.9),
+            DVec4::new(0.5, 1.5, 1.0, 1.1),
+            DVec4::new(-0.2, 1.0, 1.6, 1.0),
+            DVec4::new(0.3, 0.1, 2.0, 0.8),
+        ];
+        RationalBSpline::new(knots, p.to_vec()).unwrap()
+    }
+
+    #[test]
+    fn bspline_tangent_developable_is_made_of_tangents() {
+        let c = bspline_curve();
+        let s = tangent_developable(&c, 0.3).unwrap();
+        assert_eq!(s.degrees(), (3, 1));
+        assert_eq!(s.domain_t(), c.domain());
+        // Unclamped C: the surface is clamped over its domain [0.5, 2].
+        assert_eq!(s.knots_t().multiplicity(0.5), 4);
+        assert_eq!(s.knots_t().multiplicity(1.2), 3);
+        let scale = s.net().iter().map(|v| v.length()).fold(0.0, f64::max);
+        let (a, b) = c.domain();
+        for k in 0..=40 {
+            let t = (a + (b - a) * k as f64 / 40.0).min(b);
+            let x = c.eval_homogeneous(t).unwrap();
+            assert!((s.eval_homogeneous(t, 0.0).unwrap() - x).length() <= 1e-14 * scale);
+            // Row 1 is X + h·X′ (homogeneous, same scale).
+            let y = x + 0.3 * c.derivative(t, 1).unwrap();
+            assert!((s.eval_homogeneous(t, 1.0).unwrap() - y).length() <= 1e-14 * scale);
+            let line = c.tangent_line(t).unwrap();
+            for u in [0.25, 0.6] {
+                let p = Point::from_homogeneous(s.eval_homogeneous(t, u).unwrap()).unwrap();
+                assert!(line.contains(p));
+            }
+        }
+        assert!(s.developability_defect().unwrap() < 1e-13);
+    }
+
+    #[test]
+    fn bezier_net_is_the_raised_derivative() {
+        let c = BezierCurve::new(vec![
+            DVec4::new(0.0, 0.0, 0.0, 1.0),
+            DVec4::new(1.0, 0.2, 0.0, 1.2),
+            DVec4::new(1.5, 1.0, 0.3, 0.9),
+        ])
+        .unwrap();
+        let s = tangent_developable(&c, 0.5).unwrap();
+        let b = c.control_vectors();
+        let d = [2.0 * (b[1] - b[0]), 2.0 * (b[2] - b[1])];
+        let expected = [
+            b[0] + 0.5 * d[0],
+            b[1] + 0.5 * (0.5 * d[0] + 0.5 * d[1]),
+            b[2] + 0.5 * d[1],
+        ];
+        assert_eq!(*s.knots_t(), KnotVector::bezier(2).unwrap());
+        assert_eq!(s.column(0).unwrap(), b);
+        assert_eq!(s.column(1).unwrap(), expected.as_slice());
+    }
+
+    #[test]
+    fn tangent_jumps_are_refused() {
+        let knots = KnotVector::new(2, vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 2.0]).unwrap();
+        let c = RationalBSpline::<Point>::new(
+            knots,
+            vec![
+                DVec4::W,
+                DVec4::new(1.0, 0.0, 0.0, 1.0),
+                DVec4::new(1.0, 1.0, 0.0, 1.0),
+                DVec4::new(1.0, 1.0, 1.0, 1.0),
+                DVec4::new(2.0, 1.0, 1.0, 1.0),
+            ],
+        )
+        .unwrap();
+        assert_eq!(
+            tangent_developable(&c, 0.5),
+            Err(Error::GeneratorJump { knot: 1.0 })
+        );
+    }
 
     #[test]
     fn tangent_developable_rows_span_the_tangents() {

@@ -31,6 +31,51 @@ proptest! {
         prop_assert!(projective_distance(s.eval_homogeneous(t, 0.0)?, c.eval_homogeneous(t)?) <= 1e-13);
     }
 
+    /// The same for a B-spline curve, span by span: row 0 is the curve,
+    /// row 1 is X + h·X′ (homogeneous, no rescaling: a wrong per-span
+    /// scale 1/(t₁ − t₀) of the derivative fails here, though its points
+    /// stay on the tangents), every interior knot gains one multiplicity.
+    #[test]
+    fn bspline_tangent_developable_is_made_of_tangents(c in bspline::<Point>(), h in 0.05f64..0.3,
+        at in prop::collection::vec(0.0f64..=1.0, 4), u in 0.0f64..=1.0) {
+        prop_assume!(c.degree() >= 2);
+        let s = match tangent_developable(&c, h) {
+            Ok(s) => s,
+            // A tangent jump, reaching infinity, or a zero row vector.
+            Err(Error::GeneratorJump { .. } | Error::TangentPatchAtInfinity { .. }
+                | Error::ZeroVector { .. }) => return Ok(()),
+            Err(e) => return Err(fail(e)),
+        };
+        let (a, b) = c.domain();
+        prop_assert_eq!(s.domain_t(), (a, b));
+        for (value, mu) in c.knots().distinct() {
+            if value > a && value < b {
+                prop_assert_eq!(s.knots_t().multiplicity(value), mu + 1);
+            }
+        }
+        let scale = s.net().iter().map(|v| v.length()).fold(0.0, f64::max);
+        let mut ts = params(&c);
+        ts.extend(at.iter().map(|x| a + x * (b - a)));
+        for t in ts.into_iter().map(|t| t.min(b)) {
+            let x = c.eval_homogeneous(t)?;
+            // Rounding of ≤ 2 de Boor evaluations of ≤ 6 terms and one
+            // knot insertion: ≲ 10ε relative to the net.
+            prop_assert!((s.eval_homogeneous(t, 0.0)? - x).length() <= 1e-13 * scale);
+            // X′ is one-sided at a knot: compare inside the spans only.
+            if c.knots().multiplicity(t) == 0 {
+                let y = x + h * c.derivative(t, 1)?;
+                prop_assert!((s.eval_homogeneous(t, 1.0)? - y).length() <= 1e-13 * scale,
+                    "row 1 at {}: {} vs {}", t, s.eval_homogeneous(t, 1.0)?, y);
+            }
+            let pen = c.penultimate(t)?;
+            if projective_distance(pen[0], pen[1]) >= 1e-2 {
+                let line = c.tangent_line(t)?;
+                prop_assert!(line_point_incidence(line, s.eval_homogeneous(t, u)?) <= 1e-10,
+                    "t = {}, u = {}", t, u);
+            }
+        }
+    }
+
     /// The generator of the cylinder at t passes through C(t) in the
     /// direction d (contains the point at infinity (d, 0)).
     #[test]
