@@ -336,6 +336,78 @@ pub enum Error {
         /// Its scale-free size (see [`ConicCondition`] for each measure).
         size: f64,
     },
+    /// The connecting developable of two curves ([`Envelope`](crate::Envelope),
+    /// §6) cannot be traced or evaluated: the correspondence θ ↦ φ fails.
+    Envelope(EnvelopeDefect),
+}
+
+/// Why the correspondence θ ↦ φ of a connecting developable
+/// ([`Error::Envelope`], §6) fails; the numbers locate it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum EnvelopeDefect {
+    /// Newton's method and the bracketing fallback found no φ with
+    /// F(θ, φ) = 0 near the branch (residual: the smallest scale-free
+    /// |F|/(‖D‖‖C₀′‖‖C₁′‖) reached).
+    NoConvergence {
+        /// The parameter θ of the first curve.
+        theta: f64,
+        /// The smallest scale-free residual reached.
+        residual: f64,
+    },
+    /// `F_φ = 0` on the branch: the correspondence folds back (`φ′ = −F_θ/F_φ`
+    /// is infinite), so θ ↦ φ is not a function there.
+    Fold {
+        /// The parameter θ of the first curve.
+        theta: f64,
+        /// The parameter φ of the second curve.
+        phi: f64,
+    },
+    /// The two curves lie in one plane (size: the scale-free distance of the
+    /// control vectors from the best 3-space they span), so every plane of
+    /// the family is that plane.
+    CoplanarCurves {
+        /// The scale-free size of the fourth dimension.
+        size: f64,
+    },
+    /// A start parameter, or an option, is NaN or infinite.
+    NonFinite {
+        /// The offending value.
+        value: f64,
+    },
+    /// The tangent plane is undefined at (θ, φ): P₀ = P₁, or C₀′ is zero or
+    /// parallel to the generator, so n = C₀′ × (P₁ − P₀) vanishes.
+    NoTangentPlane {
+        /// The parameter θ of the first curve.
+        theta: f64,
+        /// The parameter φ of the second curve.
+        phi: f64,
+    },
+}
+
+impl fmt::Display for EnvelopeDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EnvelopeDefect::NoConvergence { theta, residual } => write!(
+                f,
+                "no corresponding parameter φ found at θ = {theta} (residual {residual:e})"
+            ),
+            EnvelopeDefect::Fold { theta, phi } => write!(
+                f,
+                "the correspondence folds at θ = {theta}, φ = {phi} (F_φ = 0)"
+            ),
+            EnvelopeDefect::CoplanarCurves { size } => {
+                write!(f, "the two curves lie in one plane (size {size:e})")
+            }
+            EnvelopeDefect::NonFinite { value } => {
+                write!(f, "a start parameter or option is not finite: {value}")
+            }
+            EnvelopeDefect::NoTangentPlane { theta, phi } => write!(
+                f,
+                "no tangent plane at θ = {theta}, φ = {phi}: the points coincide or the tangent of the first curve runs along the generator"
+            ),
+        }
+    }
 }
 
 /// Where a bad vector sits: in a list, or in a surface's control net.
@@ -1059,6 +1131,7 @@ impl fmt::Display for Error {
                 "no cubic developable through the two conics: {condition} (size {size:e})"
             ),
             Error::OsculatingConic(defect) => write!(f, "osculating conic: {defect}"),
+            Error::Envelope(defect) => write!(f, "connecting developable: {defect}"),
             Error::TangentPatchAtInfinity { t } => write!(
                 f,
                 "the tangent-developable patch reaches infinity at t = {t}"

@@ -100,7 +100,7 @@ pub use design::{
     cubic_developable_through_conics, section_blossom, tangent_plane_conic,
     to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
 };
-pub use design::{HermiteEnd, direct_patch};
+pub use design::{Envelope, EnvelopeFrame, HermiteEnd, TraceEnd, TraceOptions, direct_patch};
 pub use design::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
@@ -108,8 +108,8 @@ pub use developable::{
     default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
-    Argument, ConicCondition, ConicDefect, Counted, DirectPatchDefect, ElementDefect, Error, Index,
-    Parameter, ReferencePlane, TrimCurve, TwoViewDefect, Undefined,
+    Argument, ConicCondition, ConicDefect, Counted, DirectPatchDefect, ElementDefect,
+    EnvelopeDefect, Error, Index, Parameter, ReferencePlane, TrimCurve, TwoViewDefect, Undefined,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
@@ -135,11 +135,12 @@ pub use surface::{
 pub mod prelude {
     pub use crate::{
         BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
-        DualBSpline, DualBezier, Edge, Element, Error, FrameChoice, G2Continuation, HermiteEnd,
-        KnotVector, Line, Mesh, Orientation, OsculatingConics, Plane, PlaneCurve, Point,
-        PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier,
-        RationalCurve, RationalSurface, ReducedPatch, ScalarBezier, ToTensorProduct, contact_order,
-        developability_defect, direct_patch, geometric_continuity, orient_planes, osculant_contact,
+        DualBSpline, DualBezier, Edge, Element, Envelope, EnvelopeFrame, Error, FrameChoice,
+        G2Continuation, HermiteEnd, KnotVector, Line, Mesh, Orientation, OsculatingConics, Plane,
+        PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline,
+        RationalBezier, RationalCurve, RationalSurface, ReducedPatch, ScalarBezier,
+        ToTensorProduct, TraceEnd, TraceOptions, contact_order, developability_defect,
+        direct_patch, geometric_continuity, orient_planes, osculant_contact,
         to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch, wedge,
     };
 }

@@ -10,6 +10,7 @@
 
 mod class3;
 mod direct;
+mod envelope;
 mod free;
 mod reduce;
 mod section_blossom;
@@ -20,6 +21,7 @@ pub use class3::{
     tangent_plane_conic,
 };
 pub use direct::{HermiteEnd, direct_patch};
+pub use envelope::{Envelope, EnvelopeFrame, TraceEnd, TraceOptions};
 pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use reduce::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,

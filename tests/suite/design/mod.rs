@@ -6,10 +6,12 @@
 //! * `trim`: trimmed (N, 1) patches with non-planar boundaries (§5);
 //! * `class3`: conics on class-3 developables and the cubic developable
 //!   through two conics (§5, eq. 14–16);
+//! * `envelope`: the developable connecting two curves, traced (§6);
 //! * `free`: the developables duality gives for free (§2).
 
 mod class3;
 mod direct;
+mod envelope;
 mod free;
 mod reduce;
 mod trim;
