@@ -193,6 +193,24 @@ pub enum Error {
     /// ([`direct_patch`](crate::direct_patch)) determine no developable
     /// patch between the end generators and between α and β.
     DirectPatch(DirectPatchDefect),
+    /// The direct patch of one interval of a Hermite interpolation
+    /// ([`hermite_g1`](crate::hermite_g1)) fails: interval `index` runs from
+    /// datum `index` to datum `index + 1`.
+    HermiteInterval {
+        /// The interval's index k.
+        index: usize,
+        /// The [`direct_patch`](crate::direct_patch) error of that interval.
+        cause: Box<Error>,
+    },
+    /// Interpolation parameters that are not strictly increasing.
+    ParametersNotIncreasing {
+        /// Index of the parameter that does not exceed its predecessor.
+        index: usize,
+        /// The parameter before it.
+        previous: f64,
+        /// The parameter itself.
+        value: f64,
+    },
     /// The two reference planes α and β of a conversion (or of a direct
     /// patch) coincide.
     CoincidentReferencePlanes,
@@ -387,6 +405,10 @@ pub enum Counted {
     IntervalsU,
     /// Arguments of a blossom (one per degree).
     BlossomArguments,
+    /// Geometric Hermite data (generator and tangent plane) of an interpolation.
+    HermiteData,
+    /// Parameters of a Hermite interpolation (one per datum).
+    HermiteParameters,
 }
 
 /// Which parameter of [`Error::ParameterOutOfDomain`].
@@ -735,6 +757,8 @@ impl fmt::Display for Counted {
             Counted::IntervalsT => "tessellation intervals in t",
             Counted::IntervalsU => "tessellation intervals in u",
             Counted::BlossomArguments => "blossom arguments (one per degree)",
+            Counted::HermiteData => "Hermite data (generator and tangent plane)",
+            Counted::HermiteParameters => "interpolation parameters (one per datum)",
         })
     }
 }
@@ -991,6 +1015,19 @@ impl fmt::Display for Error {
             }
             Error::TwoView(defect) => write!(f, "two-view construction: {defect}"),
             Error::DirectPatch(defect) => write!(f, "direct (2, 1) patch: {defect}"),
+            Error::HermiteInterval { index, cause } => write!(
+                f,
+                "Hermite interval {index} (data {index} to {}): {cause}",
+                index + 1
+            ),
+            Error::ParametersNotIncreasing {
+                index,
+                previous,
+                value,
+            } => write!(
+                f,
+                "parameter {index} ({value}) does not exceed its predecessor ({previous})"
+            ),
             Error::CoincidentReferencePlanes => write!(f, "the reference planes coincide"),
             Error::ReferenceContainsGenerator { t, plane } => write!(
                 f,

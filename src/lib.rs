@@ -100,7 +100,7 @@ pub use design::{
     cubic_developable_through_conics, section_blossom, tangent_plane_conic,
     to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
 };
-pub use design::{HermiteEnd, direct_patch};
+pub use design::{HermiteEnd, direct_patch, hermite_g1};
 pub use design::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
@@ -139,7 +139,8 @@ pub mod prelude {
         KnotVector, Line, Mesh, Orientation, OsculatingConics, Plane, PlaneCurve, Point,
         PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier,
         RationalCurve, RationalSurface, ReducedPatch, ScalarBezier, ToTensorProduct, contact_order,
-        developability_defect, direct_patch, geometric_continuity, orient_planes, osculant_contact,
-        to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch, wedge,
+        developability_defect, direct_patch, geometric_continuity, hermite_g1, orient_planes,
+        osculant_contact, to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
+        wedge,
     };
 }

@@ -11,6 +11,7 @@
 mod class3;
 mod direct;
 mod free;
+mod hermite;
 mod reduce;
 mod section_blossom;
 mod trim;
@@ -21,6 +22,7 @@ pub use class3::{
 };
 pub use direct::{HermiteEnd, direct_patch};
 pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
+pub use hermite::hermite_g1;
 pub use reduce::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,
     to_tensor_product_reduced, to_tensor_product_reduced_with,

@@ -11,5 +11,6 @@
 mod class3;
 mod direct;
 mod free;
+mod hermite;
 mod reduce;
 mod trim;
