@@ -94,6 +94,7 @@ pub use curve::{
     OsculatingConics, PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
     contact_order, geometric_continuity, osculant_contact,
 };
+pub use design::hermite_g1;
 pub use design::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ConicJoin, CubicThroughConics,
     ReducedPatch, SECTION_BLOSSOM_MAX_DEGREE, ScalarBezier, WeightAdjustment,
@@ -140,7 +141,7 @@ pub mod prelude {
         PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline,
         RationalBezier, RationalCurve, RationalSurface, ReducedPatch, ScalarBezier,
         ToTensorProduct, TraceEnd, TraceOptions, contact_order, developability_defect,
-        direct_patch, geometric_continuity, orient_planes, osculant_contact,
+        direct_patch, geometric_continuity, hermite_g1, orient_planes, osculant_contact,
         to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch, wedge,
     };
 }

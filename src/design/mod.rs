@@ -12,6 +12,7 @@ mod class3;
 mod direct;
 mod envelope;
 mod free;
+mod hermite;
 mod reduce;
 mod section_blossom;
 mod trim;
@@ -23,6 +24,7 @@ pub use class3::{
 pub use direct::{HermiteEnd, direct_patch};
 pub use envelope::{Envelope, EnvelopeFrame, TraceEnd, TraceOptions};
 pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
+pub use hermite::hermite_g1;
 pub use reduce::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,
     to_tensor_product_reduced, to_tensor_product_reduced_with,

@@ -13,5 +13,6 @@ mod class3;
 mod direct;
 mod envelope;
 mod free;
+mod hermite;
 mod reduce;
 mod trim;
