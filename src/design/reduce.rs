@@ -156,8 +156,8 @@ pub fn to_tensor_product_reduced(
 ///
 /// ```text
 /// C_γ(t) = (t − t₀)·C̃_γ(t),   C̃_γ(t₀) ∝ R(t₀) = U ∧ U′ ∧ U″ (t₀)   (the point of regression)
-/// forward  q_k   = (c_k − (k/p)·l₁·q_{k−1}) · p/((p − k)·l₀)        k < p·|l₀|
-/// backward q_{k−1} = (c_k − ((p − k)/p)·l₀·q_k) · p/(k·l₁)          otherwise
+/// forward  q_k   = (c_k − (k/p)·l₁·q_{k−1}) · p/((p − k)·l₀)        k < f = round(p·|l₀|)
+/// backward q_{k−1} = (c_k − ((p − k)/p)·l₀·q_k) · p/(k·l₁)          k > f
 /// ```
 ///
 /// (synthetic division of the Bernstein coefficients cₖ by the linear
@@ -304,7 +304,14 @@ pub fn to_tensor_product_reduced_with(
 }
 
 /// Errors where the weight of a (reduced) row vanishes in [0, 1]: a base
-/// point left there, or the section passing through infinity.
+/// point left there (the row itself zero within
+/// [`BASE_POINT_REMOVAL_TOLERANCE`] relative, the level at which
+/// [`remove_base_points`] would have divided it out), or otherwise the
+/// section passing through infinity. (A plane through g(t₀) at a small
+/// pencil angle ψ from U(t₀) has C ≈ (t − t₀)(ψ + κ(t − t₀))·R(t₀): the
+/// reduced row is small, ≈ ψ²/κ² relative, but not zero near t₀ − ψ/κ, and
+/// its weight changes sign there. A looser threshold, 1e-9, called these
+/// sections base points.)
 fn check_weight(row: &[DVec4], plane: ReferencePlane) -> Result<(), Error> {
     let scale = max_length(row);
     let w: Vec<f64> = row.iter().map(|v| v.w).collect();
@@ -315,7 +322,7 @@ fn check_weight(row: &[DVec4], plane: ReferencePlane) -> Result<(), Error> {
     roots.sort_by(f64::total_cmp);
     if let Some(&t) = roots.first() {
         let value = bezier_value(row, t).length();
-        return Err(if value <= 1e-9 * scale {
+        return Err(if value <= BASE_POINT_REMOVAL_TOLERANCE * scale {
             Error::ReferenceContainsGenerator { t, plane }
         } else {
             Error::PatchAtInfinity { t, plane }
@@ -448,12 +455,18 @@ fn best_root(c: &[DVec4], bound: f64) -> Option<Root> {
 /// factor with Bernstein coefficients (l₀, l₁), |l₀| + |l₁| = 1: the q of
 /// degree p − 1 with c = (l₀(1 − s) + l₁s)·q, the remainder dropped. From
 /// the product rule `c_k = (k/p)·l₁·q_{k−1} + ((p − k)/p)·l₀·q_k`, `q_k` is
-/// taken forward for k < p·|l₀| (growth k|l₁|/((p − k)|l₀|) < 1) and
-/// backward otherwise; equation k = that split is the unused remainder.
+/// taken forward for k < f and backward for k > f, f = round(p·|l₀|);
+/// equation k = f is the unused remainder. Both floor and ceiling of
+/// p·|l₀| keep every growth factor, k|l₁|/((p − k)|l₀|) forward and
+/// (p − k)|l₀|/(k|l₁|) backward, below 1; the rounding also bounds the
+/// factors p/((p − k)|l₀|) and p/(k|l₁|) on the cₖ by 2p². (The ceiling
+/// took q₀ = c₀/l₀ forward for every t₀ > 0: a root at t₀ = 1e-5 amplified
+/// the rounding of c₀ by 1e5, and a tangent plane there lost only one of
+/// its two factors.)
 fn divide_linear(c: &[DVec4], (l0, l1): (f64, f64)) -> Vec<DVec4> {
     let p = c.len() - 1;
     let pf = p as f64;
-    let forward = ((pf * l0.abs() / (l0.abs() + l1.abs())).ceil() as usize).min(p);
+    let forward = ((pf * l0.abs() / (l0.abs() + l1.abs())).round() as usize).min(p);
     let mut q = vec![DVec4::ZERO; p];
     for k in 0..forward {
         let prev = if k == 0 { DVec4::ZERO } else { q[k - 1] };
@@ -611,6 +624,143 @@ mod tests {
         );
         assert!(
             matches!(r, Err(Error::SharedGenerator { t }) if (t - 0.5).abs() < 1e-9),
+            "{r:?}"
+        );
+    }
+
+    /// The two planes of the penultimate de Casteljau step at t and the
+    /// tangent plane U(t), as the property test builds its planes.
+    fn penultimate(control: &[DVec4], t: f64) -> ([DVec4; 2], DVec4) {
+        let mut v = control.to_vec();
+        let n = v.len() - 1;
+        for r in 1..n {
+            for i in 0..=n - r {
+                v[i] = (1.0 - t) * v[i] + t * v[i + 1];
+            }
+        }
+        ([v[0], v[1]], (1.0 - t) * v[0] + t * v[1])
+    }
+
+    #[test]
+    fn division_near_a_span_end_does_not_amplify_rounding() {
+        // Regression (proptest case): a tangent plane U(t₀) with t₀ ≈ 1.6e-5
+        // lost only one of its two factors. The first division took q₀ from
+        // the equation c₀ = l₀·q₀ (|l₀| = t₀), amplifying the rounding of c₀
+        // by 1/t₀, so the quotient missed its second root by 2e-11 relative.
+        let control = [
+            DVec4::new(
+                0.4173803688015782,
+                -0.1755236191504471,
+                -0.5258449712466106,
+                0.7200501045580361,
+            ),
+            DVec4::new(
+                0.1804666760697549,
+                -0.2629923246204904,
+                -0.11516464626875905,
+                -0.3217009315967654,
+            ),
+            DVec4::new(
+                -0.10763166379614628,
+                -0.17179134003586535,
+                -0.20898816689116334,
+                -0.31948232402172855,
+            ),
+            DVec4::new(
+                -0.33026021527346533,
+                0.22893202040745741,
+                0.18343795690929476,
+                0.2864057527807427,
+            ),
+            DVec4::new(
+                0.1154287490464563,
+                0.1836884264651486,
+                0.034563622805359163,
+                0.14733269822773823,
+            ),
+            DVec4::new(
+                0.1936894161288995,
+                0.2815922409254507,
+                -0.657998248547649,
+                0.30496060931501245,
+            ),
+        ];
+        let t0 = 1.558694779114888e-5;
+        let (_, tangent) = penultimate(&control, t0);
+        let row = section_vectors(&control, tangent.normalize());
+        let (reduced, roots) = remove_base_points(row).unwrap();
+        assert_eq!(roots.len(), 1, "{roots:?}");
+        assert!(
+            matches!(roots[0], (BaseParameter::Finite(t), 2) if (t - t0).abs() < 1e-9),
+            "{roots:?}"
+        );
+        assert_eq!(reduced.len(), 2 * 5 - 2 - 2 + 1);
+        // And the division itself, for roots at 1e-5 from either end.
+        let q = [
+            DVec4::new(1.0, -2.0, 0.5, 3.0),
+            DVec4::new(0.3, 1.0, -1.0, 2.0),
+            DVec4::new(-0.7, 0.2, 2.0, 1.0),
+        ];
+        for t0 in [1e-5, 1.0 - 1e-5] {
+            // c with rounding-level noise in every coefficient.
+            let c: Vec<DVec4> = product(&[-t0, 1.0 - t0], &q)
+                .iter()
+                .map(|v| *v + DVec4::splat(1e-16))
+                .collect();
+            for (a, b) in divide_linear(&c, (-t0, 1.0 - t0)).iter().zip(&q) {
+                assert!((*a - *b).length() < 1e-14, "t0 = {t0}: {a} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_plane_near_a_tangent_plane_reaches_infinity_not_a_generator() {
+        // Regression (proptest case): α through the generator at t₀ but within
+        // a pencil angle ψ ≈ 1.6e-5 of the tangent plane U(t₀). The residual
+        // section q = C/(t − t₀) is small near t₀ (C ≈ (t − t₀)(ψ + κ(t − t₀))·R),
+        // and its weight vanishes at t ≈ 0.3732302 where ‖q‖ ≈ 5e-11·‖q‖max —
+        // far above rounding, so not a base point: the section passes through
+        // infinity. The classification used 1e-9 (not the removal tolerance)
+        // and reported ReferenceContainsGenerator.
+        let control = [
+            DVec4::new(
+                -0.5050072259005675,
+                -0.19180363415730317,
+                0.6215811237854387,
+                0.5672882638182245,
+            ),
+            DVec4::new(
+                0.07491956630726448,
+                0.4009132549362055,
+                0.17368421002332327,
+                0.383083616056196,
+            ),
+            DVec4::new(
+                -0.1905016451941269,
+                0.03406772100033722,
+                -0.24889032102710631,
+                -0.11524325295953979,
+            ),
+            DVec4::new(
+                -0.3081580656348069,
+                0.09717300881443063,
+                -0.17419657743949665,
+                0.4044401256593265,
+            ),
+        ];
+        let (ta, phi): (f64, f64) = (0.37323754315655794, 0.29566869370029475);
+        let ([a, b], _) = penultimate(&control, ta);
+        let alpha =
+            Plane::from_homogeneous(phi.cos() * a.normalize() + phi.sin() * b.normalize()).unwrap();
+        let beta = Plane::from_homogeneous(penultimate(&control, 0.0).0[0].normalize()).unwrap();
+        let u = DualBezier::new(control.to_vec()).unwrap();
+        let options = Conversion {
+            allow_cuspidal_edge: true,
+            ..Conversion::default()
+        };
+        let r = to_tensor_product_reduced_with(&u, alpha, beta, &options);
+        assert!(
+            matches!(r, Err(Error::PatchAtInfinity { t, plane: ReferencePlane::Alpha }) if (t - 0.3732302).abs() < 1e-6),
             "{r:?}"
         );
     }

@@ -70,6 +70,20 @@ proptest! {
         let control = u.control_vectors();
         let va = special_plane(control, ta, phi[0], tangent[0]);
         let vb = special_plane(control, tb, phi[1], tangent[1]);
+        // A plane through g(t₀) at a small pencil angle ψ from the tangent
+        // plane U(t₀) has the section C = U ∧ U′ ∧ γ = (t − t₀)·((ψ + κ(t − t₀))·R(t₀)
+        // + O((t − t₀)²)): both leading terms are multiples of R(t₀), so C has a
+        // second zero, up to O(δ³), at t₁ ≈ t₀ − ψ/κ, δ = |t₁ − t₀| (two tangents
+        // of the cuspidal edge δ apart are coplanar to third order). For small ψ
+        // γ contains g(t₁) within the removal tolerance and the row rightly loses
+        // two factors (measured: ψ = 1e-5, t₁ − t₀ = 5.5e-5, a second base point);
+        // for ψ = 1e-5 … 2e-3 the reduced row at t₁ measured 1e-11 … 1e-9
+        // relative, so planes with ψ < 1e-3 are left out (about 6e-4 of them).
+        for (v, t0, t) in [(va, ta, tangent[0]), (vb, tb, tangent[1])] {
+            let u0 = unit(penultimate(control, t0).1);
+            let psi = (unit(v) - unit(v).dot(u0) * u0).length();
+            prop_assume!(t || psi >= 1e-3, "pencil angle from U(t₀): {:?}", (psi, t0));
+        }
         let (alpha, beta) = (plane(va), plane(vb));
         let options = Conversion { allow_cuspidal_edge: true, ..Conversion::default() };
         let r = to_tensor_product_reduced_with(u, alpha, beta, &options);
