@@ -136,7 +136,9 @@ proptest! {
         let c1 = ellipse(a, b, start - a * ex, ex, DVec3::Y);
         let e = match Envelope::trace(&c0, &c1, (0.0, 0.0), TraceOptions::default()) {
             Ok(e) => e,
-            Err(Error::Envelope(_)) => return Ok(()), // a fold or lost branch
+            // A fold or a lost branch is a rejection, counted by proptest
+            // (too many rejections fail the test), not a silent pass.
+            Err(Error::Envelope(_)) => return Err(TestCaseError::reject("fold or lost branch")),
             Err(other) => return Err(TestCaseError::fail(format!("{other}"))),
         };
         let (lo, hi) = e.theta_range();
