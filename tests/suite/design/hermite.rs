@@ -3,9 +3,9 @@
 //! surface — developable, through the data, boundaries in α and β, G¹ at
 //! the double knots; a property over data from random developables.
 
+use super::{ROUNDING, spread};
 use developable::prelude::*;
 use developable::{DirectPatchDefect, Error, HermiteEnd, hermite_g1, projective_distance};
-use glam::DVec3;
 use proptest::prelude::*;
 
 use crate::support::*;
@@ -17,29 +17,6 @@ fn cone_end(phi: f64) -> HermiteEnd {
         Line::from_points(Point::ORIGIN, pt(c, s, 1.0)).unwrap(),
         pl(c, s, -1.0, 0.0),
     )
-}
-
-/// The developability defect of a well-conditioned span (as for a direct
-/// patch, tests/suite/design/direct.rs), divided by [`spread`] for the others.
-const ROUNDING: f64 = 1e-14;
-
-/// The conditioning of a (2, 1) span, as in the direct patch's property
-/// (tests/suite/design/direct.rs): per row, its size relative to its
-/// distance from the origin times its flatness, both at most 1.
-fn spread(s: &RationalSurface) -> f64 {
-    let rows = s.cartesian_rows();
-    let mut worst = f64::INFINITY;
-    for j in 0..2 {
-        let p: Vec<DVec3> = rows.iter().map(|r| r[j].unwrap()).collect();
-        let size = p.iter().map(|x| x.length()).fold(1.0f64, f64::max);
-        let d = (p[0] - p[1])
-            .length()
-            .max((p[1] - p[2]).length())
-            .max((p[0] - p[2]).length());
-        let flat = (p[1] - p[0]).cross(p[2] - p[0]).length() / (d * d);
-        worst = worst.min((d / size).min(1.0) * flat.min(1.0));
-    }
-    worst
 }
 
 /// The spans of a joined surface as Bézier patches (rows 2k, 2k + 1, 2k + 2).
