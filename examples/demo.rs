@@ -302,20 +302,7 @@ fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> R
     let pl = |a, b, c, d| Plane::from_equation(a, b, c, d);
     let w = std::f64::consts::FRAC_1_SQRT_2;
     let radius = 1.5;
-    // Tangent surface of the twisted cubic: its osculating planes, a dual cubic.
-    let tangent = DualBezier::new(vec![
-        DVec4::new(0.0, 0.0, -1.0, 0.0),
-        DVec4::new(0.0, 1.0, -1.0, 0.0),
-        DVec4::new(-1.0, 2.0, -1.0, 0.0),
-        DVec4::new(-3.0, 3.0, -1.0, 1.0),
-    ])?;
-    // Cone x² + y² = z²: tangent planes (cos θ, sin θ, −1, 0), θ ∈ [0, π/2],
-    // the dual of a quarter circle (weights 1, 1/√2, 1).
-    let cone = DualBezier::new(vec![
-        DVec4::new(1.0, 0.0, -1.0, 0.0),
-        DVec4::new(w, w, -w, 0.0),
-        DVec4::new(0.0, 1.0, -1.0, 0.0),
-    ])?;
+    let (tangent, cone) = (twisted_cubic_planes()?, quarter_cone()?);
     // Cylinder x² + y² = R²: tangent planes (cos θ, sin θ, 0, −R).
     let cylinder_planes = |eps: f64| {
         vec![
@@ -509,18 +496,7 @@ fn design(r: &mut Report, cubic: &BezierCurve) -> Result<(), Error> {
     // The osculating planes V(t) = (−3t², 3t, −1, t³) of the twisted cubic,
     // and the same family as a dual cubic over [0, 1].
     let osc = |t: f64| DVec4::new(-3.0 * t * t, 3.0 * t, -1.0, t * t * t);
-    let tangent = DualBezier::new(vec![
-        DVec4::new(0.0, 0.0, -1.0, 0.0),
-        DVec4::new(0.0, 1.0, -1.0, 0.0),
-        DVec4::new(-1.0, 2.0, -1.0, 0.0),
-        DVec4::new(-3.0, 3.0, -1.0, 1.0),
-    ])?;
-    // The quarter cone x² + y² = z², θ ∈ [0, π/2], as in section 6.
-    let cone = DualBezier::new(vec![
-        DVec4::new(1.0, 0.0, -1.0, 0.0),
-        DVec4::new(w, w, -w, 0.0),
-        DVec4::new(0.0, 1.0, -1.0, 0.0),
-    ])?;
+    let (tangent, cone) = (twisted_cubic_planes()?, quarter_cone()?);
     let off_cone = |p: DVec3| (p.x.hypot(p.y) - p.z.abs()).abs();
     let grid = |nt: usize, nu: usize| {
         (0..=nt)
@@ -805,4 +781,26 @@ fn design(r: &mut Report, cubic: &BezierCurve) -> Result<(), Error> {
         1e-14,
     );
     Ok(())
+}
+
+/// The tangent surface of the twisted cubic (t, t², t³): its osculating
+/// planes as a dual cubic over [0, 1].
+fn twisted_cubic_planes() -> Result<DualBezier, Error> {
+    DualBezier::new(vec![
+        DVec4::new(0.0, 0.0, -1.0, 0.0),
+        DVec4::new(0.0, 1.0, -1.0, 0.0),
+        DVec4::new(-1.0, 2.0, -1.0, 0.0),
+        DVec4::new(-3.0, 3.0, -1.0, 1.0),
+    ])
+}
+
+/// The cone x² + y² = z²: tangent planes (cos θ, sin θ, −1, 0), θ ∈ [0, π/2],
+/// the dual of a quarter circle (weights 1, 1/√2, 1).
+fn quarter_cone() -> Result<DualBezier, Error> {
+    let w = std::f64::consts::FRAC_1_SQRT_2;
+    DualBezier::new(vec![
+        DVec4::new(1.0, 0.0, -1.0, 0.0),
+        DVec4::new(w, w, -w, 0.0),
+        DVec4::new(0.0, 1.0, -1.0, 0.0),
+    ])
 }
