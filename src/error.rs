@@ -193,6 +193,9 @@ pub enum Error {
     /// ([`direct_patch`](crate::direct_patch)) determine no developable
     /// patch between the end generators and between α and β.
     DirectPatch(DirectPatchDefect),
+    /// The class-3 Hermite interval of
+    /// [`hermite_g2_cubic`](crate::hermite_g2_cubic) has no solution.
+    G2Hermite(G2HermiteDefect),
     /// The direct patch of one interval of a Hermite interpolation
     /// ([`hermite_g1`](crate::hermite_g1)) fails: interval `index` runs from
     /// datum `index` to datum `index + 1`.
@@ -683,6 +686,77 @@ pub enum DirectPatchDefect {
     },
 }
 
+/// Why the second-order Hermite interval of
+/// [`hermite_g2_cubic`](crate::hermite_g2_cubic) ([`Error::G2Hermite`], §6)
+/// has no solution; `end` is 0 for the start cone, 1 for the end cone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum G2HermiteDefect {
+    /// The cone is a dual curve of degree < 2: it carries no second-order data.
+    NotSecondOrder {
+        /// Which end.
+        end: usize,
+        /// Its degree.
+        degree: usize,
+    },
+    /// The cone's start planes Γ, Γ′, Γ″ pass through one line: no point
+    /// of regression.
+    NoRegressionPoint {
+        /// Which end.
+        end: usize,
+        /// The scale-free dependence ‖Γ∧Γ′∧Γ″‖ of the rescaled vectors.
+        dependence: f64,
+    },
+    /// The other end's point of regression lies on this end's generator,
+    /// so the inner control plane through both is undefined.
+    RegressionOnGenerator {
+        /// Which end's generator.
+        end: usize,
+    },
+    /// The tangent plane and the two inner planes at an end are dependent.
+    DependentPlanes {
+        /// Which end.
+        end: usize,
+        /// The scale-free volume of the three normalized planes.
+        volume: f64,
+    },
+    /// The shape invariant K = a·c/b² at an end vanishes or is not finite.
+    Shape {
+        /// Which end.
+        end: usize,
+        /// The invariant.
+        value: f64,
+    },
+}
+
+impl fmt::Display for G2HermiteDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            G2HermiteDefect::NotSecondOrder { end, degree } => {
+                write!(f, "cone {end} has degree {degree} < 2")
+            }
+            G2HermiteDefect::NoRegressionPoint { end, dependence } => write!(
+                f,
+                "cone {end} has no point of regression (dependence {dependence:e})"
+            ),
+            G2HermiteDefect::RegressionOnGenerator { end } => write!(
+                f,
+                "the other end's point of regression lies on generator {end}"
+            ),
+            G2HermiteDefect::DependentPlanes { end, volume } => write!(
+                f,
+                "dependent control planes at end {end} (volume {volume:e})"
+            ),
+            G2HermiteDefect::Shape { end, value } => {
+                write!(
+                    f,
+                    "shape invariant {value:e} at end {end} is zero or not finite"
+                )
+            }
+        }
+    }
+}
+
 /// Which numeric argument of [`Error::InvalidArgument`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -1087,6 +1161,7 @@ impl fmt::Display for Error {
             }
             Error::TwoView(defect) => write!(f, "two-view construction: {defect}"),
             Error::DirectPatch(defect) => write!(f, "direct (2, 1) patch: {defect}"),
+            Error::G2Hermite(defect) => write!(f, "class-3 Hermite interval: {defect}"),
             Error::HermiteInterval { index, cause } => write!(
                 f,
                 "Hermite interval {index} (data {index} to {}): {cause}",

@@ -94,7 +94,6 @@ pub use curve::{
     OsculatingConics, PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
     contact_order, geometric_continuity, osculant_contact,
 };
-pub use design::hermite_g1;
 pub use design::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ConicJoin, CubicThroughConics,
     ReducedPatch, SECTION_BLOSSOM_MAX_DEGREE, ScalarBezier, WeightAdjustment,
@@ -103,6 +102,7 @@ pub use design::{
 };
 pub use design::{Envelope, EnvelopeFrame, HermiteEnd, TraceEnd, TraceOptions, direct_patch};
 pub use design::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
+pub use design::{hermite_g1, hermite_g2, hermite_g2_cubic};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
     Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
@@ -110,7 +110,8 @@ pub use developable::{
 };
 pub use error::{
     Argument, ConicCondition, ConicDefect, Counted, DirectPatchDefect, ElementDefect,
-    EnvelopeDefect, Error, Index, Parameter, ReferencePlane, TrimCurve, TwoViewDefect, Undefined,
+    EnvelopeDefect, Error, G2HermiteDefect, Index, Parameter, ReferencePlane, TrimCurve,
+    TwoViewDefect, Undefined,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
@@ -141,7 +142,8 @@ pub mod prelude {
         PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline,
         RationalBezier, RationalCurve, RationalSurface, ReducedPatch, ScalarBezier,
         ToTensorProduct, TraceEnd, TraceOptions, contact_order, developability_defect,
-        direct_patch, geometric_continuity, hermite_g1, orient_planes, osculant_contact,
-        to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch, wedge,
+        direct_patch, geometric_continuity, hermite_g1, hermite_g2, hermite_g2_cubic,
+        orient_planes, osculant_contact, to_tensor_product_reduced, to_tensor_product_reduced_with,
+        trimmed_patch, wedge,
     };
 }

@@ -5,10 +5,9 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use glam::DVec4;
-
 use crate::design::direct::{HermiteEnd, direct_patch};
-use crate::{Counted, Error, Index, KnotVector, Plane, RationalSurface};
+use crate::design::join::{checked_parameters, join_patches};
+use crate::{Counted, Error, Plane, RationalSurface};
 
 /// The G¹ developable of degree (2, 1) through the first-order geometric
 /// Hermite data (gₖ, τₖ), k = 0, …, N − 1, between the reference planes α
@@ -113,71 +112,24 @@ pub fn hermite_g1(
             found: n,
         });
     }
-    let ts = match params {
-        Some(p) => checked_parameters(p, n)?,
-        None => (0..n).map(|k| k as f64 / (n - 1) as f64).collect(),
-    };
-    let mut rows: Vec<Vec<DVec4>> = Vec::with_capacity(2 * n - 1);
-    let mut sigma = 1.0;
-    for (k, pair) in data.windows(2).enumerate() {
-        let patch =
+    let ts = checked_parameters(params, n)?;
+    let patches = data
+        .windows(2)
+        .enumerate()
+        .map(|(k, pair)| {
             direct_patch(alpha, beta, pair[0], pair[1]).map_err(|e| Error::HermiteInterval {
                 index: k,
                 cause: Box::new(e),
-            })?;
-        let r = patch.rows();
-        if let Some(last) = rows.last() {
-            // λₖ = 1 (α weights 1 at both ends); the β factor from the ratio.
-            sigma = ratio(last[1], r[0][1]);
-        } else {
-            rows.push(r[0].clone());
-        }
-        for row in &r[1..] {
-            rows.push(vec![row[0], sigma * row[1]]);
-        }
-    }
-    let mut knots = vec![ts[0]; 3];
-    for &t in &ts[1..n - 1] {
-        knots.extend([t, t]);
-    }
-    knots.extend([ts[n - 1]; 3]);
-    RationalSurface::new(KnotVector::new(2, knots)?, KnotVector::bezier(1)?, rows)
-}
-
-/// The factor λ with a ≈ λ·b (least squares, a·b/b·b).
-fn ratio(a: DVec4, b: DVec4) -> f64 {
-    a.dot(b) / b.dot(b)
-}
-
-/// The parameters, checked: one per datum, finite, strictly increasing.
-fn checked_parameters(p: &[f64], n: usize) -> Result<Vec<f64>, Error> {
-    if p.len() != n {
-        return Err(Error::Count {
-            what: Counted::HermiteParameters,
-            expected: n,
-            found: p.len(),
-        });
-    }
-    if let Some((i, &value)) = p.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-        return Err(Error::NonFinite {
-            at: Index::Element(i),
-            value,
-        });
-    }
-    if let Some(i) = (1..n).find(|&i| !(p[i] > p[i - 1])) {
-        return Err(Error::ParametersNotIncreasing {
-            index: i,
-            previous: p[i - 1],
-            value: p[i],
-        });
-    }
-    Ok(p.to_vec())
+            })
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
+    join_patches(&patches, &ts)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{DirectPatchDefect, Line, Point};
+    use crate::{DirectPatchDefect, Index, Line, Point};
     use glam::DVec3;
 
     fn pl(a: f64, b: f64, c: f64, d: f64) -> Plane {

@@ -13,6 +13,8 @@ mod direct;
 mod envelope;
 mod free;
 mod hermite;
+mod hermite_g2;
+mod join;
 mod reduce;
 mod section_blossom;
 mod trim;
@@ -25,6 +27,7 @@ pub use direct::{HermiteEnd, direct_patch};
 pub use envelope::{Envelope, EnvelopeFrame, TraceEnd, TraceOptions};
 pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use hermite::hermite_g1;
+pub use hermite_g2::{hermite_g2, hermite_g2_cubic};
 pub use reduce::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,
     to_tensor_product_reduced, to_tensor_product_reduced_with,

@@ -1,0 +1,325 @@
+//! Geometric Hermite interpolation of developables of second order
+//! ([Pottmann & Farin 1995], §6; [notes](crate::math) §6): one class-3
+//! dual cubic per interval, with second-order contact at both ends, and
+//! the (4, 1) patches joined into one rational B-spline surface.
+//!
+//! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+use glam::{DMat3, DVec3, DVec4};
+
+use crate::design::join::{checked_parameters, join_patches};
+use crate::error::G2HermiteDefect;
+use crate::projective::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE, rescaled, wedge_vectors};
+use crate::{Counted, DualBezier, Error, Plane, RationalCurve, RationalSurface, ToTensorProduct};
+
+/// The second-order jet (U, U′, U″) at t = 0 of a dual Bézier curve of
+/// degree m ≥ 2 (its osculating cone), with its point of regression.
+struct Jet {
+    /// The start plane as given (its scale and sign are the cubic's end vector).
+    plane: DVec4,
+    /// U, U′, U″ divided by a common factor (K does not depend on it).
+    planes: [DVec4; 3],
+    regression: DVec4,
+}
+
+fn jet(curve: &DualBezier, end: usize) -> Result<Jet, Error> {
+    let m = curve.degree();
+    if m < 2 {
+        return Err(Error::G2Hermite(G2HermiteDefect::NotSecondOrder {
+            end,
+            degree: m,
+        }));
+    }
+    let b = curve.control_vectors();
+    let (m, s) = (m as f64, rescale_factor(&b[..3]));
+    let u = b[0] / s;
+    let d1 = m * (b[1] - b[0]) / s;
+    let d2 = m * (m - 1.0) * (b[2] - 2.0 * b[1] + b[0]) / s;
+    let r = wedge_vectors(rescaled(u), rescaled(d1), rescaled(d2));
+    let dependence = r.length();
+    if !(dependence > DEPENDENCE_TOLERANCE) {
+        return Err(Error::G2Hermite(G2HermiteDefect::NoRegressionPoint {
+            end,
+            dependence,
+        }));
+    }
+    Ok(Jet {
+        plane: b[0],
+        planes: [u, d1, d2],
+        regression: r / dependence,
+    })
+}
+
+/// The largest modulus among the vectors (1 when all vanish).
+fn rescale_factor(v: &[DVec4]) -> f64 {
+    let m = v.iter().map(|x| x.abs().max_element()).fold(0.0, f64::max);
+    if m > 0.0 && m.is_finite() { m } else { 1.0 }
+}
+
+/// The plane of the pencil spanned by `a` and `b` (a line) through the
+/// point `x`, normalized; `None` when x lies on the line.
+fn pencil_plane_through(a: DVec4, b: DVec4, x: DVec4) -> Option<DVec4> {
+    let (a, b) = (a / a.length(), b - b.dot(a) * a / a.length_squared());
+    let b = b / b.length();
+    let p = b.dot(x) * a - a.dot(x) * b;
+    let incidence = p.length();
+    (incidence > INCIDENCE_TOLERANCE).then(|| p / incidence)
+}
+
+/// Coordinates of `v` in the basis (e₀, e₁, e₂) of a 3-space of ℝ⁴ (least
+/// squares; the basis is normalized and checked independent by the caller).
+fn coordinates(basis: [DVec4; 3], v: DVec4) -> Option<DVec3> {
+    let g = DMat3::from_cols_array_2d(&[
+        [
+            basis[0].dot(basis[0]),
+            basis[1].dot(basis[0]),
+            basis[2].dot(basis[0]),
+        ],
+        [
+            basis[0].dot(basis[1]),
+            basis[1].dot(basis[1]),
+            basis[2].dot(basis[1]),
+        ],
+        [
+            basis[0].dot(basis[2]),
+            basis[1].dot(basis[2]),
+            basis[2].dot(basis[2]),
+        ],
+    ]);
+    let rhs = DVec3::new(basis[0].dot(v), basis[1].dot(v), basis[2].dot(v));
+    let x = g.inverse() * rhs;
+    x.is_finite().then_some(x)
+}
+
+/// The class-3 dual cubic with second-order contact with the osculating
+/// cones Γ₀ (at its start) and Γ₁ (at its end) ([Pottmann & Farin 1995],
+/// §6; [notes](crate::math) §6). Each Γ is a dual Bézier curve of degree ≥ 2
+/// whose start carries the data: the tangent plane τ = Γ(0), the generator
+/// τ ∧ Γ′(0), the point of regression R = Γ ∧ Γ′ ∧ Γ″ (0) and the shape
+/// invariant below; a quadratic cone (degree 2) is the natural carrier.
+///
+/// Dual to a space curve, second-order contact fixes the plane, the
+/// generator (tangent line of the dual curve), the point of regression
+/// (its osculating plane) and one number: in the basis (B₀, B₁, B₂) of the
+/// planes through R, with U = a·B₀, U′ ≡ b·B₁ and U″ ≡ c·B₂ (mod earlier
+/// basis vectors), the invariant of reparameterization and scaling
+///
+/// ```text
+/// K = a·c / b²        (a cubic's own value at t = 0: 2/3)
+/// ```
+///
+/// (invariant under U ↦ ρ(t)·U and under reparameterization).
+///
+/// So B₀ = τ₀, B₃ = τ₁ (the cones' vectors as given: their relative sign
+/// picks the arc), B₁ = λ₁·(g₀ ∨ R₁) (through the start generator and the
+/// end's point of regression: it must lie in both osculating bundles),
+/// B₂ = λ₂·(g₁ ∨ R₀), and the two shape conditions
+///
+/// ```text
+/// K₀·λ₁²/(λ₂‖τ₀‖) = 2/3,   K₁·λ₂²/(λ₁‖τ₁‖) = 2/3
+/// ⇒  λ₁ = ∛(A²B),  λ₂ = ∛(B²A),   A = 2‖τ₀‖/(3K₀),  B = 2‖τ₁‖/(3K₁)
+/// ```
+///
+/// (K₀ from Γ₀ in the basis of unit vectors (τ̂₀, g₀ ∨ R₁, g₁ ∨ R₀), K₁
+/// likewise from Γ₁),
+/// a unique real solution. This is the counting of a rational cubic in
+/// P³: 14 degrees of freedom, 7 conditions of second-order contact at each
+/// end.
+///
+/// Errors ([`Error::G2Hermite`]): a cone of degree < 2, a cone whose
+/// start jet spans no point of regression (τ, τ′, τ″ through one line:
+/// scale-free dependence ≤ [`DEPENDENCE_TOLERANCE`]), an end's point of
+/// regression on the other end's generator (incidence ≤
+/// [`INCIDENCE_TOLERANCE`]: the inner plane is undefined, e.g. the two
+/// generators meet at the points of regression of a cone), dependent
+/// planes τ, B₁, B₂ at an end, and a vanishing or non-finite shape
+/// invariant.
+///
+/// ```
+/// use developable::prelude::*;
+/// use developable::hermite_g2_cubic;
+/// use glam::DVec4;
+/// // A dual cubic reproduces itself from its own osculating cones at both ends.
+/// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
+///     DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::new(0.2, -0.5, 1.0, -1.0)]).unwrap();
+/// let (start, end) = (u.segment(0.0, 0.1).unwrap(), u.reversed().segment(0.0, 0.1).unwrap());
+/// let c = hermite_g2_cubic(&start, &end).unwrap();
+/// for t in [0.2, 0.5, 0.9] {
+///     assert!(c.eval(t).unwrap().coincides(u.eval(t).unwrap()));
+/// }
+/// ```
+///
+/// [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+pub fn hermite_g2_cubic(start: &DualBezier, end: &DualBezier) -> Result<DualBezier, Error> {
+    let (j0, j1) = (jet(start, 0)?, jet(end, 1)?);
+    let on = |end| {
+        move |p: Option<DVec4>| {
+            p.ok_or(Error::G2Hermite(G2HermiteDefect::RegressionOnGenerator {
+                end,
+            }))
+        }
+    };
+    // B₁ ∈ pencil(g₀) through R₁; B₂ ∈ pencil(g₁) through R₀.
+    let b1 = on(0)(pencil_plane_through(
+        j0.planes[0],
+        j0.planes[1],
+        j1.regression,
+    ))?;
+    let b2 = on(1)(pencil_plane_through(
+        j1.planes[0],
+        j1.planes[1],
+        j0.regression,
+    ))?;
+    // K in the basis of unit vectors (τ̂, B₁, B₂); the cubic's basis
+    // (τ₀, λ₁B₁, λ₂B₂) has a = 1/‖τ₀‖ relative to it.
+    let k0 = shape(&j0, b1, b2, 0)?;
+    let k1 = shape(&j1, b2, b1, 1)?;
+    let (a, b) = (
+        2.0 * j0.plane.length() / (3.0 * k0),
+        2.0 * j1.plane.length() / (3.0 * k1),
+    );
+    let (l1, l2) = ((a * a * b).cbrt(), (b * b * a).cbrt());
+    let control = vec![j0.plane, l1 * b1, l2 * b2, j1.plane];
+    if control.iter().any(|v| !v.is_finite()) {
+        return Err(Error::G2Hermite(G2HermiteDefect::Shape {
+            end: 0,
+            value: k0,
+        }));
+    }
+    DualBezier::new(control)
+}
+
+/// The shape invariant K = a·c/b² of a jet in the basis (τ, b₁, b₂).
+fn shape(j: &Jet, b1: DVec4, b2: DVec4, end: usize) -> Result<f64, Error> {
+    let tau = j.planes[0];
+    let scale = tau.length();
+    let basis = [tau / scale, b1, b2];
+    let volume = wedge_vectors(basis[0], basis[1], basis[2]).length();
+    if !(volume > DEPENDENCE_TOLERANCE) {
+        return Err(Error::G2Hermite(G2HermiteDefect::DependentPlanes {
+            end,
+            volume,
+        }));
+    }
+    let bad = |value| Error::G2Hermite(G2HermiteDefect::Shape { end, value });
+    let x1 = coordinates(basis, j.planes[1]).ok_or(bad(f64::NAN))?;
+    let x2 = coordinates(basis, j.planes[2]).ok_or(bad(f64::NAN))?;
+    // a = ‖U‖ (U = ‖U‖·τ̂), b = x1.y, c = x2.z.
+    let k = x2.z * scale / (x1.y * x1.y);
+    // |c| against the rounding of the coordinates (relative to ‖U″‖).
+    let floor = DEPENDENCE_TOLERANCE * j.planes[2].length() * scale / (x1.y * x1.y);
+    if !k.is_finite() || !(k.abs() > floor.abs()) {
+        return Err(bad(k));
+    }
+    Ok(k)
+}
+
+/// The G² developable of degree (4, 1) through the second-order geometric
+/// Hermite data Γₖ, k = 0, …, N − 1 (osculating cones, see
+/// [`hermite_g2_cubic`]), between the reference planes α (row u = 0) and
+/// β (row u = 1) ([Pottmann & Farin 1995], §6): the class-3 dual cubic of
+/// every interval, converted
+/// ([`ToTensorProduct::to_tensor_product`]) and joined into ONE rational
+/// B-spline surface.
+///
+/// ```text
+/// t-knots:  t₀ ×5,  t₁ ×4,  …,  t_{N−2} ×4,  t_{N−1} ×5      (u: 0 0 1 1)
+/// ```
+///
+/// Parameters tₖ as in [`hermite_g1`](crate::hermite_g1) (given, or
+/// k/(N − 1)). **Continuity**: neighbouring dual cubics share the plane,
+/// generator, point of regression and shape invariant at tₖ, so the
+/// surface is G² there (second-order contact of the dual curves: the same
+/// osculating cone). Each converted patch has its own parameterization,
+/// so the joined net is only C⁰ in t (knots of multiplicity 4 = degree);
+/// its columns are matched by a common factor and a Möbius factor of the
+/// β row per patch, as in [`hermite_g1`](crate::hermite_g1).
+///
+/// **Errors**: [`Error::TooFew`] for N < 2; the parameter errors of
+/// [`hermite_g1`](crate::hermite_g1); [`Error::HermiteInterval`] with the
+/// interval's index and the error of [`hermite_g2_cubic`] or of the
+/// conversion as its cause (no solution; the patch through infinity
+/// ([`Error::PatchAtInfinity`]), a cuspidal edge between α and β
+/// ([`Error::CuspidalEdge`]), a reference plane through a generator).
+///
+/// ```
+/// use developable::prelude::*;
+/// use developable::hermite_g2;
+/// use glam::DVec4;
+/// // Osculating cones of a dual cubic at three parameters rebuild it exactly.
+/// let u = DualBezier::new(vec![DVec4::new(1.0, 0.0, 0.2, -1.0), DVec4::new(0.3, 1.0, 0.0, -1.0),
+///     DVec4::new(-1.0, 0.1, 0.4, -1.0), DVec4::new(0.2, -0.5, 1.0, -1.0)]).unwrap();
+/// let cones: Vec<DualBezier> = [0.0, 0.4, 1.0].iter().map(|&t| {
+///     let [v, d1, d2] = [0, 1, 2].map(|k| u.derivative(t, k).unwrap());
+///     DualBezier::new(vec![v, v + d1 / 2.0, v + d1 + d2 / 2.0]).unwrap()
+/// }).collect();
+/// let beta = Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
+/// let s = hermite_g2(Plane::XY, beta, &cones, Some(&[0.0, 0.4, 1.0])).unwrap();
+/// let exact = u.to_tensor_product(Plane::XY, beta).unwrap();
+/// assert_eq!(s.degrees(), (4, 1));
+/// assert!(s.developability_defect().unwrap() < 1e-12);
+/// for t in [0.1, 0.4, 0.7] {
+///     // Same generators, reparameterized along u only.
+///     assert!((s.point(t, 0.0).unwrap() - exact.point(t, 0.0).unwrap()).length() < 1e-12);
+/// }
+/// ```
+///
+/// [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+pub fn hermite_g2(
+    alpha: Plane,
+    beta: Plane,
+    cones: &[DualBezier],
+    params: Option<&[f64]>,
+) -> Result<RationalSurface, Error> {
+    let n = cones.len();
+    if n < 2 {
+        return Err(Error::TooFew {
+            what: Counted::HermiteData,
+            min: 2,
+            found: n,
+        });
+    }
+    let ts = checked_parameters(params, n)?;
+    let patches = cones
+        .windows(2)
+        .enumerate()
+        .map(|(k, pair)| {
+            hermite_g2_cubic(&pair[0], &pair[1])
+                .and_then(|c| c.to_tensor_product(alpha, beta))
+                .map_err(|e| Error::HermiteInterval {
+                    index: k,
+                    cause: Box::new(e),
+                })
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
+    join_patches(&patches, &ts)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cubic() -> DualBezier {
+        DualBezier::new(vec![
+            DVec4::new(1.0, 0.0, 0.2, -1.0),
+            DVec4::new(0.3, 1.0, 0.0, -1.0),
+            DVec4::new(-1.0, 0.1, 0.4, -1.0),
+            DVec4::new(0.2, -0.5, 1.0, -1.0),
+        ])
+        .unwrap()
+    }
+
+    fn cone(u: &DualBezier, t: f64) -> DualBezier {
+        let [v, d1, d2] = [0, 1, 2].map(|k| u.derivative(t, k).unwrap());
+        DualBezier::new(vec![v, v + d1 / 2.0, v + d1 + d2 / 2.0]).unwrap()
+    }
+
+    #[test]
+    fn a_cubic_is_its_own_interpolant() {
+        let u = cubic();
+        let c = hermite_g2_cubic(&cone(&u, 0.0), &cone(&u, 1.0)).unwrap();
+        for (a, b) in c.control_vectors().iter().zip(u.control_vectors()) {
+            assert!((*a - *b).length() < 1e-13 * b.length(), "{a} {b}");
+        }
+    }
+}
