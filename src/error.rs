@@ -196,6 +196,9 @@ pub enum Error {
     /// The class-3 Hermite interval of
     /// [`hermite_g2_cubic`](crate::hermite_g2_cubic) has no solution.
     G2Hermite(G2HermiteDefect),
+    /// The developable connecting two curves
+    /// ([`connect`](crate::connect), §6) cannot be built as asked.
+    Connect(ConnectDefect),
     /// The direct patch of one interval of a Hermite interpolation
     /// ([`hermite_g1`](crate::hermite_g1)) fails: interval `index` runs from
     /// datum `index` to datum `index + 1`.
@@ -757,6 +760,56 @@ impl fmt::Display for G2HermiteDefect {
     }
 }
 
+/// Why [`connect`](crate::connect) fails ([`Error::Connect`], §6), with
+/// the figures.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum ConnectDefect {
+    /// Open curves whose correspondence does not pair their ends: at C₀'s
+    /// `end` (0: start, 1: end) the traced θ or the corresponding φ is not
+    /// at an end of its curve (the end tangents do not meet).
+    IncompatibleEnd {
+        /// Which end of the trace.
+        end: usize,
+        /// C₀'s parameter there.
+        theta: f64,
+        /// C₁'s parameter there.
+        phi: f64,
+    },
+    /// The tolerances are not met within the patch count allowed (or a
+    /// span cannot be bisected further).
+    ToleranceNotMet {
+        /// Patches in use when refinement stopped.
+        patches: usize,
+        /// The start θ of the span that failed.
+        theta: f64,
+        /// Its measured largest boundary distance (∞: no patch there).
+        distance: f64,
+        /// Its measured largest angle (∞: no patch there).
+        angle: f64,
+    },
+}
+
+impl fmt::Display for ConnectDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            ConnectDefect::IncompatibleEnd { end, theta, phi } => write!(
+                f,
+                "the ends do not correspond: at end {end} of the trace θ = {theta}, φ = {phi} (end caps are not built)"
+            ),
+            ConnectDefect::ToleranceNotMet {
+                patches,
+                theta,
+                distance,
+                angle,
+            } => write!(
+                f,
+                "tolerance not met with {patches} patches: the span from θ = {theta} has distance {distance:e}, angle {angle:e} rad"
+            ),
+        }
+    }
+}
+
 /// Which numeric argument of [`Error::InvalidArgument`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -779,6 +832,8 @@ pub enum Argument {
     ContinuationShift,
     /// The length factor h of a tangent developable (non-zero and finite).
     TangentLength,
+    /// A count (at least its minimum, at most its documented cap).
+    Count,
 }
 
 /// Which condition of the cubic developable through two conics
@@ -1064,6 +1119,7 @@ impl fmt::Display for Argument {
             Argument::RowRatio => "row ratio (must be positive and finite)",
             Argument::ContinuationRatio => "continuation ratio (must be positive and finite)",
             Argument::Tolerance => "tolerance (must be non-negative and finite)",
+            Argument::Count => "count (must be at least its minimum and within its cap)",
             Argument::Parameter => "parameter (must be finite)",
             Argument::Size => "model size (must be positive and finite)",
             Argument::BlossomArgument => "blossom argument (must be finite)",
@@ -1162,6 +1218,7 @@ impl fmt::Display for Error {
             Error::TwoView(defect) => write!(f, "two-view construction: {defect}"),
             Error::DirectPatch(defect) => write!(f, "direct (2, 1) patch: {defect}"),
             Error::G2Hermite(defect) => write!(f, "class-3 Hermite interval: {defect}"),
+            Error::Connect(defect) => write!(f, "connect: {defect}"),
             Error::HermiteInterval { index, cause } => write!(
                 f,
                 "Hermite interval {index} (data {index} to {}): {cause}",

@@ -103,6 +103,7 @@ pub use design::{
 pub use design::{Envelope, EnvelopeFrame, HermiteEnd, TraceEnd, TraceOptions, direct_patch};
 pub use design::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use design::{hermite_g1, hermite_g2, hermite_g2_cubic};
+pub use design::{CONNECT_MAX_PATCHES, ConnectOptions, Connection, Smoothness, connect};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
     Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
@@ -110,7 +111,7 @@ pub use developable::{
 };
 pub use error::{
     Argument, ConicCondition, ConicDefect, Counted, DirectPatchDefect, ElementDefect,
-    EnvelopeDefect, Error, G2HermiteDefect, Index, Parameter, ReferencePlane, TrimCurve,
+    ConnectDefect, EnvelopeDefect, Error, G2HermiteDefect, Index, Parameter, ReferencePlane, TrimCurve,
     TwoViewDefect, Undefined,
 };
 pub use projective::{

@@ -152,6 +152,9 @@ fn coordinates(basis: [DVec4; 3], v: DVec4) -> Option<DVec3> {
 /// [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 pub fn hermite_g2_cubic(start: &DualBezier, end: &DualBezier) -> Result<DualBezier, Error> {
     let (j0, j1) = (jet(start, 0)?, jet(end, 1)?);
+    if let Some(m) = conical(&j0, &j1) {
+        return conical_cubic(&j0, &j1, m);
+    }
     let on = |end| {
         move |p: Option<DVec4>| {
             p.ok_or(Error::G2Hermite(G2HermiteDefect::RegressionOnGenerator {
@@ -160,20 +163,97 @@ pub fn hermite_g2_cubic(start: &DualBezier, end: &DualBezier) -> Result<DualBezi
         }
     };
     // B₁ ∈ pencil(g₀) through R₁; B₂ ∈ pencil(g₁) through R₀.
-    let b1 = on(0)(pencil_plane_through(
-        j0.planes[0],
-        j0.planes[1],
-        j1.regression,
-    ))?;
-    let b2 = on(1)(pencil_plane_through(
-        j1.planes[0],
-        j1.planes[1],
-        j0.regression,
-    ))?;
+    let b1 = on(0)(pencil_plane_through(j0.planes[0], j0.planes[1], j1.regression))?;
+    let b2 = on(1)(pencil_plane_through(j1.planes[0], j1.planes[1], j0.regression))?;
+    solve_weights(&j0, &j1, b1, b2)
+}
+
+/// Scale-free incidence below which an end's point of regression counts as
+/// lying on the other end's generator: the data are those of a cone (or a
+/// cylinder), whose generators all meet at R.
+pub(crate) const CONE_TOLERANCE: f64 = 1e-7;
+
+/// For conical data (R₁ on g₀ and R₀ on g₁ within [`CONE_TOLERANCE`]): the
+/// plane M = g₀ ∨ g₁ through both generators, normalized.
+fn conical(j0: &Jet, j1: &Jet) -> Option<DVec4> {
+    let near = |j: &Jet, r: DVec4| {
+        let (a, b) = orthonormal_pencil(j.planes[0], j.planes[1]);
+        (b.dot(r) * a - a.dot(r) * b).length() <= CONE_TOLERANCE
+    };
+    if !(near(j0, j1.regression) && near(j1, j0.regression)) {
+        return None;
+    }
+    // M: the plane of the pencil g₀ through a point of g₁ off g₀ — the
+    // common plane of pencil(g₀) and pencil(g₁) (least squares over both).
+    let (a0, b0) = orthonormal_pencil(j0.planes[0], j0.planes[1]);
+    let (a1, b1) = orthonormal_pencil(j1.planes[0], j1.planes[1]);
+    // M = x·a0 + y·b0 closest to span(a1, b1): the top singular pair of
+    // the 2×2 matrix of inner products.
+    let g = [[a0.dot(a1), a0.dot(b1)], [b0.dot(a1), b0.dot(b1)]];
+    let p = g[0][0] * g[0][0] + g[0][1] * g[0][1];
+    let q = g[0][0] * g[1][0] + g[0][1] * g[1][1];
+    let r = g[1][0] * g[1][0] + g[1][1] * g[1][1];
+    // Largest eigenvector of [[p, q], [q, r]].
+    let l = 0.5 * (p + r) + (0.25 * (p - r) * (p - r) + q * q).sqrt();
+    let (x, y) = if q.abs() > 1e-300 { (q, l - p) } else if p >= r { (1.0, 0.0) } else { (0.0, 1.0) };
+    let m = x * a0 + y * b0;
+    let len = m.length();
+    (len > 0.0 && len.is_finite()).then(|| m / len)
+}
+
+/// An orthonormal basis of the 2-space spanned by two vectors.
+fn orthonormal_pencil(a: DVec4, b: DVec4) -> (DVec4, DVec4) {
+    let a = a / a.length();
+    let b = b - b.dot(a) * a;
+    (a, b / b.length())
+}
+
+/// The weight w of the dual conic (τ₀, w·M, τ₁) whose shape invariant
+/// (1/2 for a conic in the basis (τ₀, w·M, τ₁)) matches both ends:
+/// w² = ‖τ₀‖‖τ₁‖/(2K), K the geometric mean of the ends' invariants in the
+/// unit basis (τ̂, M, τ̂′). Errors when the invariants have opposite signs.
+pub(crate) fn conic_weight(start: &DualBezier, end: &DualBezier) -> Result<Option<(DVec4, f64)>, Error> {
+    let (j0, j1) = (jet(start, 0)?, jet(end, 1)?);
+    let Some(m) = conical(&j0, &j1) else {
+        return Ok(None);
+    };
+    let t0 = j0.planes[0] / j0.planes[0].length();
+    let t1 = j1.planes[0] / j1.planes[0].length();
+    let k0 = shape(&j0, m, t1, 0)?;
+    let k1 = shape(&j1, m, t0, 1)?;
+    let k = (k0 * k1).sqrt().copysign(k0);
+    let w2 = j0.plane.length() * j1.plane.length() / (2.0 * k);
+    if !(k0 * k1 > 0.0 && w2 > 0.0 && w2.is_finite()) {
+        return Err(Error::G2Hermite(G2HermiteDefect::Shape { end: 0, value: k0 }));
+    }
+    Ok(Some((m, w2.sqrt())))
+}
+
+/// The conical branch of [`hermite_g2_cubic`]: the dual conic
+/// (τ₀, w·M, τ₁) elevated to degree 3 fixes B₁, B₂; the weights then match
+/// both shape invariants exactly (for data from one quadratic cone: that
+/// cone).
+fn conical_cubic(j0: &Jet, j1: &Jet, m: DVec4) -> Result<DualBezier, Error> {
+    let t0 = j0.planes[0] / j0.planes[0].length();
+    let t1 = j1.planes[0] / j1.planes[0].length();
+    let k0 = shape(j0, m, t1, 0)?;
+    let k1 = shape(j1, m, t0, 1)?;
+    let w2 = j0.plane.length() * j1.plane.length() / (2.0 * (k0 * k1).sqrt());
+    if !(k0 * k1 > 0.0 && w2 > 0.0 && w2.is_finite()) {
+        return Err(Error::G2Hermite(G2HermiteDefect::Shape { end: 0, value: k0 }));
+    }
+    let wm = w2.sqrt() * m;
+    let c1 = (j0.plane + 2.0 * wm) / 3.0;
+    let c2 = (2.0 * wm + j1.plane) / 3.0;
+    solve_weights(j0, j1, c1 / c1.length(), c2 / c2.length())
+}
+
+/// The cubic (τ₀, λ₁B₁, λ₂B₂, τ₁) whose shape invariants match the jets.
+fn solve_weights(j0: &Jet, j1: &Jet, b1: DVec4, b2: DVec4) -> Result<DualBezier, Error> {
     // K in the basis of unit vectors (τ̂, B₁, B₂); the cubic's basis
     // (τ₀, λ₁B₁, λ₂B₂) has a = 1/‖τ₀‖ relative to it.
-    let k0 = shape(&j0, b1, b2, 0)?;
-    let k1 = shape(&j1, b2, b1, 1)?;
+    let k0 = shape(j0, b1, b2, 0)?;
+    let k1 = shape(j1, b2, b1, 1)?;
     let (a, b) = (
         2.0 * j0.plane.length() / (3.0 * k0),
         2.0 * j1.plane.length() / (3.0 * k1),
@@ -181,10 +261,7 @@ pub fn hermite_g2_cubic(start: &DualBezier, end: &DualBezier) -> Result<DualBezi
     let (l1, l2) = ((a * a * b).cbrt(), (b * b * a).cbrt());
     let control = vec![j0.plane, l1 * b1, l2 * b2, j1.plane];
     if control.iter().any(|v| !v.is_finite()) {
-        return Err(Error::G2Hermite(G2HermiteDefect::Shape {
-            end: 0,
-            value: k0,
-        }));
+        return Err(Error::G2Hermite(G2HermiteDefect::Shape { end: 0, value: k0 }));
     }
     DualBezier::new(control)
 }
@@ -320,6 +397,29 @@ mod tests {
         let c = hermite_g2_cubic(&cone(&u, 0.0), &cone(&u, 1.0)).unwrap();
         for (a, b) in c.control_vectors().iter().zip(u.control_vectors()) {
             assert!((*a - *b).length() < 1e-13 * b.length(), "{a} {b}");
+        }
+    }
+
+    fn cone_jet(phi: f64) -> DualBezier {
+        let (c, s) = (phi.cos(), phi.sin());
+        let (v, d1, d2) = (
+            DVec4::new(c, s, -1.0, 0.0),
+            DVec4::new(-s, c, 0.0, 0.0),
+            DVec4::new(-c, -s, 0.0, 0.0),
+        );
+        DualBezier::new(vec![v, v + d1 / 2.0, v + d1 + d2 / 2.0]).unwrap()
+    }
+
+    #[test]
+    fn conical_data_give_the_cone() {
+        for (a, b) in [(0.0, 1.0), (-0.3, 1.4), (2.0, 3.5)] {
+            let c = hermite_g2_cubic(&cone_jet(a), &cone_jet(b)).unwrap();
+            for k in 0..=10 {
+                let v = c.eval_homogeneous(k as f64 / 10.0).unwrap();
+                let v = v / v.length();
+                assert!((v.x.hypot(v.y) - v.z.abs()).abs() < 1e-14, "{v}");
+                assert!(v.w.abs() < 1e-15);
+            }
         }
     }
 }

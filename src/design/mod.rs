@@ -9,6 +9,7 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 mod class3;
+mod connect;
 mod direct;
 mod envelope;
 mod free;
@@ -23,6 +24,7 @@ pub use class3::{
     ConicJoin, CubicThroughConics, WeightAdjustment, cubic_developable_through_conics,
     tangent_plane_conic,
 };
+pub use connect::{CONNECT_MAX_PATCHES, ConnectOptions, Connection, Smoothness, connect};
 pub use direct::{HermiteEnd, direct_patch};
 pub use envelope::{Envelope, EnvelopeFrame, TraceEnd, TraceOptions};
 pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};

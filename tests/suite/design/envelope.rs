@@ -12,7 +12,7 @@ use crate::support::*;
 
 /// The ellipse with semi-axes a, b about `center`, in the plane spanned by
 /// `ex`, `ey` (quarter arcs, weights 1, √½, 1, knots of multiplicity 2).
-fn ellipse(a: f64, b: f64, center: DVec3, ex: DVec3, ey: DVec3) -> BSplineCurve {
+pub(super) fn ellipse(a: f64, b: f64, center: DVec3, ex: DVec3, ey: DVec3) -> BSplineCurve {
     let w = std::f64::consts::FRAC_1_SQRT_2;
     let p = [
         (1.0, 0.0),
@@ -34,7 +34,7 @@ fn ellipse(a: f64, b: f64, center: DVec3, ex: DVec3, ey: DVec3) -> BSplineCurve 
     RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
 }
 
-fn horizontal(a: f64, b: f64, z: f64) -> BSplineCurve {
+pub(super) fn horizontal(a: f64, b: f64, z: f64) -> BSplineCurve {
     ellipse(a, b, DVec3::new(0.0, 0.0, z), DVec3::X, DVec3::Y)
 }
 

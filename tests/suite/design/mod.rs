@@ -10,6 +10,7 @@
 //! * `free`: the developables duality gives for free (§2).
 
 mod class3;
+mod connect;
 mod direct;
 mod envelope;
 mod free;

@@ -1,0 +1,575 @@
+//! The developable connecting two planar curves, approximated to a stated
+//! tolerance by G¹ (2, 1) or G² (4, 1) Hermite patches of the exact
+//! envelope ([Pottmann & Farin 1995], §6, Fig. 10–11; [notes](crate::math) §6).
+//!
+//! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+
+use glam::DVec3;
+
+use crate::design::hermite_g2::conic_weight;
+use crate::design::join::join_patches;
+use crate::error::ConnectDefect;
+use crate::{
+    Argument, BSplineCurve, CurveForm, DualBezier, Envelope, Error, HermiteEnd, Plane, PointCurve,
+    RationalCurve, RationalSurface, ToTensorProduct, TraceOptions, direct_patch, hermite_g2_cubic,
+    is_closed, plane_of,
+};
+
+/// The geometric continuity of a [`connect`] result at its breakpoints.
+///
+/// ```
+/// use developable::Smoothness;
+/// assert_ne!(Smoothness::G1, Smoothness::G2);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Smoothness {
+    /// Tangent planes agree along the shared generators: (2, 1) patches.
+    G1,
+    /// Osculating cones agree as well: (4, 1) patches (class-3 dual cubics).
+    G2,
+}
+
+/// What [`connect`] is asked for.
+///
+/// ```text
+/// max over the boundaries of dist(row, curve) ≤ tolerance,   max angle(τ_surface, τ_exact) ≤ angle_tolerance
+/// ```
+///
+/// ```
+/// use developable::{ConnectOptions, Smoothness};
+/// let o = ConnectOptions::new(Smoothness::G2, 1e-6);
+/// assert_eq!(o.max_patches, 256);
+/// assert!(o.angle_tolerance.is_infinite() && o.patches.is_none());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConnectOptions {
+    /// G¹ (2, 1) or G² (4, 1) patches.
+    pub continuity: Smoothness,
+    /// The largest distance, in the curves' units, of each boundary row
+    /// from its curve, measured both ways (positive, finite).
+    pub tolerance: f64,
+    /// The largest angle in radians between the surface's tangent plane
+    /// along a generator and the exact envelope's there (positive; ∞: not
+    /// a criterion, only measured).
+    pub angle_tolerance: f64,
+    /// The most patches the adaptive refinement may use (at least 1).
+    pub max_patches: usize,
+    /// `Some(n)`: exactly n patches with breakpoints uniform in C₀'s
+    /// parameter from its start (no refinement, no cusp breakpoints; the
+    /// tolerances are not enforced, only measured).
+    pub patches: Option<usize>,
+    /// A start pair (θ₀, φ₀) of the correspondence; `None`: the automatic
+    /// start for convex curves ([`Envelope::trace_convex`]).
+    pub start: Option<(f64, f64)>,
+    /// Error samples per patch and boundary (at least 4; the largest is
+    /// refined by a parabolic step).
+    pub samples: usize,
+}
+
+impl ConnectOptions {
+    /// The options with this continuity and distance tolerance: no angle
+    /// criterion, at most 256 patches, adaptive, automatic start, 24
+    /// samples per patch.
+    #[must_use]
+    pub fn new(continuity: Smoothness, tolerance: f64) -> ConnectOptions {
+        ConnectOptions {
+            continuity,
+            tolerance,
+            angle_tolerance: f64::INFINITY,
+            max_patches: 256,
+            patches: None,
+            start: None,
+            samples: 24,
+        }
+    }
+}
+
+/// The result of [`connect`]: the surface and everything a user needs to
+/// trust it without checking.
+///
+/// ```text
+/// S(t, 0) ≈ C₀(t),  S(t, 1) ≈ C₁(φ(t)),  t ∈ [breakpoints₀, breakpoints_N]
+/// ```
+///
+/// ```
+/// use developable::Connection;
+/// fn errors(c: &Connection) -> [f64; 2] { c.max_boundary_error }
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Connection {
+    /// The developable: degree (2, 1) or (4, 1), t the parameter of C₀,
+    /// row u = 0 in the plane of C₀, row u = 1 in the plane of C₁.
+    pub surface: RationalSurface,
+    /// The continuity at the interior breakpoints.
+    pub continuity: Smoothness,
+    /// The distinct t-knots of the surface, in order (parameters of C₀).
+    pub breakpoints: Vec<f64>,
+    /// The cusps of the exact envelope's line of regression
+    /// ([`Envelope::cusps`]), parameters of C₀.
+    pub cusps: Vec<f64>,
+    /// The measured largest distances of the rows u = 0 and u = 1 from C₀
+    /// and C₁ (both ways).
+    pub max_boundary_error: [f64; 2],
+    /// The measured largest angle (radians) between the surface's and the
+    /// exact envelope's tangent planes.
+    pub max_angle_error: f64,
+    /// Whether C₀ is closed (then so is the surface: its first and last
+    /// generators coincide).
+    pub closed: bool,
+}
+
+impl Connection {
+    /// The number of patches (spans between breakpoints).
+    ///
+    /// ```text
+    /// patches = breakpoints.len() − 1
+    /// ```
+    ///
+    /// ```
+    /// use developable::Connection;
+    /// fn count(c: &Connection) -> usize { c.patches() }
+    /// ```
+    #[must_use]
+    pub fn patches(&self) -> usize {
+        self.breakpoints.len().saturating_sub(1)
+    }
+}
+
+/// One patch over [a, b] of C₀'s parameter with its measured errors.
+struct Span {
+    a: f64,
+    b: f64,
+    patch: RationalSurface,
+    distance: [f64; 2],
+    angle: f64,
+}
+
+/// The developable connecting two planar curves C₀ and C₁ (rational
+/// B-splines, open or closed, in parallel or non-parallel planes, either
+/// running in either direction), approximated to the options' tolerances
+/// ([Pottmann & Farin 1995], §6).
+///
+/// 1. The planes α of C₀ and β of C₁ ([`plane_of`], deviation ≤ the
+///    distance tolerance) are the reference planes of every patch.
+/// 2. The exact envelope is traced ([`Envelope::trace_convex`], or from
+///    the start pair given).
+/// 3. Breakpoints start at C₀'s domain ends, its knots and the cusps of
+///    the line of regression ([`Envelope::cusps`]); on every span the
+///    Hermite data of the envelope at its ends give one patch: the direct
+///    (2, 1) patch ([`direct_patch`]) for G¹, the class-3 dual cubic
+///    ([`hermite_g2_cubic`]) converted to (4, 1) for G². Where the data
+///    are conical (the points of regression on the other end's
+///    generator), G¹ uses the dual conic with the curvature-matched
+///    weight, so cones and cylinders come out exact.
+/// 4. Each patch's errors are **measured** against the exact curves and
+///    envelope at `samples` parameters (foot points by Newton's method,
+///    the largest refined by a parabolic step); a span over tolerance, or
+///    without a solution, is bisected — until every span meets the
+///    tolerances or `max_patches` is reached.
+/// 5. The patches are joined into one NURBS surface, every interior knot
+///    of multiplicity = degree (C⁰ in t, G¹/G² geometrically).
+///
+/// ```text
+/// F(θ, φ) = det[C₁(φ) − C₀(θ), C₀′(θ), C₁′(φ)] = 0,   τ(θ) = (n, −n·C₀(θ)),  n = C₀′ × (C₁(φ) − C₀(θ))
+/// ```
+///
+/// **Errors**: an invalid option ([`Error::InvalidArgument`]); a curve
+/// that is not planar, or degenerate ([`plane_of`]); the errors of the
+/// trace (coplanar curves, a fold, no start); open curves whose ends do
+/// not correspond ([`ConnectDefect::IncompatibleEnd`]: the end tangents do
+/// not meet; end caps are not built yet); a span that cannot be refined
+/// further or a tolerance not met within `max_patches`
+/// ([`ConnectDefect::ToleranceNotMet`] with the figures reached); the
+/// interval errors of the patches in uniform mode
+/// ([`Error::HermiteInterval`]).
+///
+/// ```
+/// use developable::prelude::*;
+/// use developable::{connect, ConnectOptions, Smoothness};
+/// use glam::DVec3;
+/// // Two coaxial circles (radii 1 and 2, planes z = 0 and z = 1): a cone.
+/// fn circle(r: f64, z: f64) -> BSplineCurve {
+///     let w = std::f64::consts::FRAC_1_SQRT_2;
+///     let p = [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (-1.0, 1.0), (-1.0, 0.0),
+///         (-1.0, -1.0), (0.0, -1.0), (1.0, -1.0), (1.0, 0.0)]
+///         .map(|(x, y)| DVec3::new(r * x, r * y, z));
+///     let k = KnotVector::new(2, vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]).unwrap();
+///     RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+/// }
+/// for continuity in [Smoothness::G1, Smoothness::G2] {
+///     let c = connect(&circle(1.0, 0.0), &circle(2.0, 1.0), &ConnectOptions::new(continuity, 1e-9)).unwrap();
+///     assert!(c.closed && c.max_boundary_error[1] < 1e-13);
+///     assert_eq!(c.breakpoints, vec![0.0, 1.0, 2.0, 3.0, 4.0]); // the knots suffice
+///     let p = c.surface.point(0.7, 0.4).unwrap();
+///     assert!((p.x.hypot(p.y) - (1.0 + p.z)).abs() < 1e-13); // on the cone r = 1 + z
+/// }
+/// ```
+///
+/// [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
+pub fn connect(
+    c0: &BSplineCurve,
+    c1: &BSplineCurve,
+    options: &ConnectOptions,
+) -> Result<Connection, Error> {
+    check_options(options)?;
+    let alpha = plane_of(c0, options.tolerance)?;
+    let beta = plane_of(c1, options.tolerance)?;
+    let trace = TraceOptions::default();
+    let env = match options.start {
+        Some(start) => Envelope::trace(c0, c1, start, trace)?,
+        None => Envelope::trace_convex(c0, c1, trace)?,
+    };
+    let closed = is_closed(c0);
+    check_ends(&env, c0, c1, closed)?;
+    let cusps = env.cusps()?;
+    let (ts, te) = env.theta_range();
+    let ctx = Context {
+        env: &env,
+        c0,
+        c1,
+        alpha,
+        beta,
+        closed1: is_closed(c1),
+        continuity: options.continuity,
+        samples: options.samples,
+    };
+    let spans = match options.patches {
+        Some(n) => {
+            let mut spans = Vec::with_capacity(n);
+            for k in 0..n {
+                let a = ts + (te - ts) * k as f64 / n as f64;
+                let b = if k + 1 == n { te } else { ts + (te - ts) * (k + 1) as f64 / n as f64 };
+                spans.push(ctx.span(a, b).map_err(|e| Error::HermiteInterval {
+                    index: k,
+                    cause: Box::new(e),
+                })?);
+            }
+            spans
+        }
+        None => refine(&ctx, initial_breakpoints(c0, &cusps, ts, te), options)?,
+    };
+    let mut breakpoints: Vec<f64> = spans.iter().map(|s| s.a).collect();
+    breakpoints.push(te);
+    let patches: Vec<RationalSurface> = spans.iter().map(|s| s.patch.clone()).collect();
+    let surface = join_patches(&patches, &breakpoints)?;
+    let fold = |f: fn(&Span) -> f64| spans.iter().map(f).fold(0.0, f64::max);
+    Ok(Connection {
+        surface,
+        continuity: options.continuity,
+        breakpoints,
+        cusps,
+        max_boundary_error: [fold(|s| s.distance[0]), fold(|s| s.distance[1])],
+        max_angle_error: fold(|s| s.angle),
+        closed,
+    })
+}
+
+fn check_options(o: &ConnectOptions) -> Result<(), Error> {
+    if !(o.tolerance > 0.0 && o.tolerance.is_finite()) {
+        return Err(Error::InvalidArgument {
+            what: Argument::Tolerance,
+            value: o.tolerance,
+        });
+    }
+    if !(o.angle_tolerance > 0.0) {
+        return Err(Error::InvalidArgument {
+            what: Argument::Tolerance,
+            value: o.angle_tolerance,
+        });
+    }
+    for (count, min) in [(o.max_patches, 1), (o.samples, 4), (o.patches.unwrap_or(1), 1)] {
+        if count < min || count > CONNECT_MAX_PATCHES {
+            return Err(Error::InvalidArgument {
+                what: Argument::Count,
+                value: count as f64,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The largest patch count and sample count [`connect`] accepts.
+pub const CONNECT_MAX_PATCHES: usize = 1 << 16;
+
+/// Open curves: the correspondence must pair C₀'s ends with C₁'s ends.
+fn check_ends(
+    env: &Envelope<BSplineCurve, BSplineCurve>,
+    c0: &BSplineCurve,
+    c1: &BSplineCurve,
+    closed: bool,
+) -> Result<(), Error> {
+    let (a0, b0) = c0.domain();
+    let (a1, b1) = c1.domain();
+    let (ts, te) = env.theta_range();
+    let tol = 1e-9;
+    if closed {
+        // The trace must run over the whole domain; φ wraps with C₁.
+        if ts > a0 + tol * (b0 - a0) || te < b0 - tol * (b0 - a0) {
+            return Err(Error::Connect(ConnectDefect::IncompatibleEnd {
+                end: usize::from(ts <= a0 + tol * (b0 - a0)),
+                theta: if ts > a0 { ts } else { te },
+                phi: f64::NAN,
+            }));
+        }
+        return Ok(());
+    }
+    for (end, theta) in [(0, ts), (1, te)] {
+        let on_end = |t: f64| (t - a0).abs().min((t - b0).abs()) <= tol * (b0 - a0);
+        let phi = env.phi(theta)?;
+        let at_end = (phi - a1).abs().min((phi - b1).abs()) <= tol * (b1 - a1);
+        if !on_end(theta) || !at_end {
+            return Err(Error::Connect(ConnectDefect::IncompatibleEnd { end, theta, phi }));
+        }
+    }
+    Ok(())
+}
+
+/// Domain ends, the distinct knots of C₀ and the cusps, without near
+/// duplicates (1e-9 of the range).
+fn initial_breakpoints(c0: &BSplineCurve, cusps: &[f64], ts: f64, te: f64) -> Vec<f64> {
+    let mut v: Vec<f64> = vec![ts, te];
+    v.extend(c0.knot_vector().distinct().into_iter().map(|(k, _)| k));
+    v.extend_from_slice(cusps);
+    v.retain(|&t| t >= ts && t <= te);
+    v.sort_by(f64::total_cmp);
+    let eps = 1e-9 * (te - ts);
+    let mut out: Vec<f64> = Vec::with_capacity(v.len());
+    for t in v {
+        match out.last() {
+            Some(&l) if t - l <= eps => {
+                if t == te {
+                    *out.last_mut().expect("non-empty") = te;
+                }
+            }
+            _ => out.push(t),
+        }
+    }
+    out
+}
+
+/// Adaptive bisection of the spans until every one meets the tolerances.
+fn refine(ctx: &Context<'_>, initial: Vec<f64>, o: &ConnectOptions) -> Result<Vec<Span>, Error> {
+    // Work list of intervals in order; a finished span is kept.
+    let mut pending: Vec<(f64, f64)> = initial.windows(2).rev().map(|w| (w[0], w[1])).collect();
+    let mut done: Vec<Span> = Vec::new();
+    let (ts, te) = (initial[0], initial[initial.len() - 1]);
+    let min_span = 1e-9 * (te - ts);
+    let mut worst = ([0.0f64; 2], 0.0f64);
+    while let Some((a, b)) = pending.pop() {
+        let count = done.len() + pending.len() + 1;
+        let split = |pending: &mut Vec<(f64, f64)>| {
+            let m = 0.5 * (a + b);
+            pending.push((m, b));
+            pending.push((a, m));
+        };
+        match ctx.span(a, b) {
+            Ok(s) if s.distance[0].max(s.distance[1]) <= o.tolerance && s.angle <= o.angle_tolerance => {
+                done.push(s);
+            }
+            result => {
+                if let Ok(s) = &result {
+                    worst = (
+                        [worst.0[0].max(s.distance[0]), worst.0[1].max(s.distance[1])],
+                        worst.1.max(s.angle),
+                    );
+                }
+                if count + 1 > o.max_patches || b - a < 2.0 * min_span {
+                    let (distance, angle) = match result {
+                        Ok(s) => (s.distance[0].max(s.distance[1]), s.angle),
+                        Err(_) => (f64::INFINITY, f64::INFINITY),
+                    };
+                    return Err(Error::Connect(ConnectDefect::ToleranceNotMet {
+                        patches: count,
+                        theta: a,
+                        distance,
+                        angle,
+                    }));
+                }
+                split(&mut pending);
+            }
+        }
+    }
+    let _ = worst;
+    Ok(done)
+}
+
+/// What every span needs.
+struct Context<'a> {
+    env: &'a Envelope<BSplineCurve, BSplineCurve>,
+    c0: &'a BSplineCurve,
+    c1: &'a BSplineCurve,
+    alpha: Plane,
+    beta: Plane,
+    closed1: bool,
+    continuity: Smoothness,
+    samples: usize,
+}
+
+impl Context<'_> {
+    /// The patch over [a, b] and its measured errors.
+    fn span(&self, a: f64, b: f64) -> Result<Span, Error> {
+        let patch = self.patch(a, b)?;
+        let (distance, angle) = self.measure(&patch, a, b)?;
+        Ok(Span {
+            a,
+            b,
+            patch,
+            distance,
+            angle,
+        })
+    }
+
+    fn patch(&self, a: f64, b: f64) -> Result<RationalSurface, Error> {
+        let (ja, jb) = (self.env.jet(a)?, self.env.jet(b)?);
+        let (ca, cb) = (ja.osculating_cone()?, jb.osculating_cone()?);
+        match self.continuity {
+            Smoothness::G2 => hermite_g2_cubic(&ca, &cb)?.to_tensor_product(self.alpha, self.beta),
+            Smoothness::G1 => {
+                if let Some((m, w)) = conic_weight(&ca, &cb)? {
+                    let (t0, t1) = (ca.control_vectors()[0], cb.control_vectors()[0]);
+                    DualBezier::new(vec![t0, w * m, t1])?.to_tensor_product(self.alpha, self.beta)
+                } else {
+                    let end = |f: &crate::EnvelopeFrame| HermiteEnd::new(f.generator, f.tangent_plane);
+                    direct_patch(self.alpha, self.beta, end(&ja.frame), end(&jb.frame))
+                }
+            }
+        }
+    }
+
+    /// The largest boundary distances (both ways) and tangent-plane angle
+    /// over the patch's samples.
+    fn measure(&self, patch: &RationalSurface, a: f64, b: f64) -> Result<([f64; 2], f64), Error> {
+        let rows = [patch.column_curve(0)?, patch.column_curve(1)?];
+        let n = self.samples;
+        let mut dist = [vec![0.0; n + 1], vec![0.0; n + 1]];
+        let mut ang = vec![0.0; n + 1];
+        let (pa, mut pb) = (self.env.at(a)?.phi, self.env.at(b)?.phi);
+        if self.closed1 {
+            // The span may cross C₁'s seam: unwrap φ at b next to φ at a.
+            let (s, e) = self.c1.domain();
+            let period = e - s;
+            pb = pa + (pb - pa + 0.5 * period).rem_euclid(period) - 0.5 * period;
+        }
+        for k in 1..n {
+            let s = k as f64 / n as f64;
+            let (d, g) = self.sample(&rows, s, a, b, pa, pb)?;
+            dist[0][k] = d[0];
+            dist[1][k] = d[1];
+            ang[k] = g;
+        }
+        // A parabolic step at each largest sample.
+        let mut out = [0.0; 2];
+        for (j, d) in dist.iter().enumerate() {
+            out[j] = refine_max(d, |s| Ok(self.sample(&rows, s, a, b, pa, pb)?.0[j]))?;
+        }
+        let angle = refine_max(&ang, |s| Ok(self.sample(&rows, s, a, b, pa, pb)?.1))?;
+        Ok((out, angle))
+    }
+
+    /// Distances at local parameter s of both rows from their curves (the
+    /// larger of row → curve and curve → row) and the tangent-plane angle.
+    fn sample(
+        &self,
+        rows: &[BSplineCurve; 2],
+        s: f64,
+        a: f64,
+        b: f64,
+        pa: f64,
+        pb: f64,
+    ) -> Result<([f64; 2], f64), Error> {
+        let theta = a + s * (b - a);
+        let phi = self.env.at(theta)?.phi;
+        let x0 = rows[0].point(s)?;
+        let x1 = rows[1].point(s)?;
+        // Row → curve.
+        let (th, d0) = foot(self.c0, x0, theta, a.min(b), a.max(b), false)?;
+        let (lo, hi) = (pa.min(pb), pa.max(pb));
+        let (_, d1) = foot(self.c1, x1, phi, lo, hi, self.closed1)?;
+        // Curve → row.
+        let (_, e0) = foot(&rows[0], self.c0.point(theta)?, s, 0.0, 1.0, false)?;
+        let (_, e1) = foot(&rows[1], self.c1.point(phi)?, s, 0.0, 1.0, false)?;
+        // Tangent plane of the patch along the generator at s.
+        let [_, r0, ..] = rows[0].cartesian_derivatives(s)?;
+        let [_, r1, ..] = rows[1].cartesian_derivatives(s)?;
+        let g = x1 - x0;
+        let n = {
+            let (n0, n1) = (r0.cross(g), r1.cross(g));
+            if n0.length() >= n1.length() { n0 } else { n1 }
+        };
+        let exact = self.env.at(th)?.tangent_plane.homogeneous();
+        let angle = angle_between(n, exact.truncate());
+        Ok(([d0.max(e0), d1.max(e1)], angle))
+    }
+}
+
+/// The unsigned angle between two planes' normals, in [0, π/2].
+fn angle_between(a: DVec3, b: DVec3) -> f64 {
+    a.cross(b).length().atan2(a.dot(b).abs())
+}
+
+/// The largest sample, refined by one parabolic step through it and its
+/// neighbours (never below the largest sample).
+fn refine_max(v: &[f64], at: impl Fn(f64) -> Result<f64, Error>) -> Result<f64, Error> {
+    let n = v.len() - 1;
+    let (k, &m) = v
+        .iter()
+        .enumerate()
+        .max_by(|x, y| x.1.total_cmp(y.1))
+        .expect("samples");
+    if k == 0 || k == n {
+        return Ok(m);
+    }
+    let (l, r) = (v[k - 1], v[k + 1]);
+    let den = l - 2.0 * m + r;
+    if !(den < 0.0) {
+        return Ok(m);
+    }
+    let offset = (0.5 * (l - r) / den).clamp(-0.5, 0.5);
+    let s = (k as f64 + offset) / n as f64;
+    Ok(m.max(at(s)?))
+}
+
+/// The foot point of x on the curve near `guess` within [lo, hi] widened
+/// by half its length (periodic for a closed curve): Newton's method on
+/// (C(t) − x)·C′(t) = 0; returns (t, distance).
+fn foot<C: PointCurve>(
+    curve: &C,
+    x: DVec3,
+    guess: f64,
+    lo: f64,
+    hi: f64,
+    periodic: bool,
+) -> Result<(f64, f64), Error> {
+    let (s, e) = curve.domain();
+    let pad = 0.5 * (hi - lo);
+    let (lo, hi) = if periodic { (lo - pad, hi + pad) } else { ((lo - pad).max(s), (hi + pad).min(e)) };
+    let wrap = |t: f64| {
+        if periodic {
+            s + (t - s).rem_euclid(e - s)
+        } else {
+            t
+        }
+    };
+    let mut t = guess.clamp(lo, hi);
+    let mut best = (t, (curve.point(wrap(t))? - x).length());
+    for _ in 0..16 {
+        let [p, d, dd, _] = curve.cartesian_derivatives(wrap(t))?;
+        let r = p - x;
+        let f = r.dot(d);
+        let fp = d.dot(d) + r.dot(dd);
+        if !(fp > 0.0) {
+            break;
+        }
+        let next = (t - f / fp).clamp(lo, hi);
+        let dist = (curve.point(wrap(next))? - x).length();
+        if dist < best.1 {
+            best = (next, dist);
+        }
+        if (next - t).abs() <= 1e-15 * (e - s) {
+            break;
+        }
+        t = next;
+    }
+    Ok((wrap(best.0), best.1))
+}
+

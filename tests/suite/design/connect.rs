@@ -1,0 +1,234 @@
+//! The developable connecting two planar curves to a tolerance
+//! (`src/design/connect.rs`, §6): exact fixtures (cone, cylinder, the
+//! class-3 tangent surface of the twisted cubic), the circle–ellipse
+//! headline, non-parallel planes, incompatible ends, and random convex
+//! pairs whose reported errors are checked by independent sampling.
+
+use developable::prelude::*;
+use developable::{ConnectDefect, ConnectOptions, Connection, Smoothness, connect};
+use glam::DVec3;
+use proptest::prelude::*;
+
+use super::envelope::{ellipse, horizontal};
+use crate::support::*;
+
+const BOTH: [Smoothness; 2] = [Smoothness::G1, Smoothness::G2];
+
+/// Largest distance of the surface's boundary rows from C₀ and C₁ by
+/// dense sampling, independent of `connect`'s own measurement: each row
+/// point against a fine polyline of the curve refined by ternary search.
+fn sampled_errors(c: &Connection, c0: &BSplineCurve, c1: &BSplineCurve) -> [f64; 2] {
+    let (a, b) = c.surface.domain_t();
+    let mut out = [0.0f64; 2];
+    for (j, curve) in [c0, c1].into_iter().enumerate() {
+        let (s, e) = curve.domain();
+        let fine: Vec<(f64, DVec3)> = (0..=2000)
+            .map(|k| {
+                let t = s + (e - s) * k as f64 / 2000.0;
+                (t, curve.point(t).unwrap())
+            })
+            .collect();
+        for k in 0..=400 {
+            let t = a + (b - a) * k as f64 / 400.0;
+            let x = c.surface.point(t, j as f64).unwrap();
+            let i = (0..fine.len())
+                .min_by(|&p, &q| (fine[p].1 - x).length().total_cmp(&(fine[q].1 - x).length()))
+                .unwrap();
+            let (mut lo, mut hi) = (fine[i.saturating_sub(1)].0, fine[(i + 1).min(2000)].0);
+            for _ in 0..100 {
+                let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+                if (curve.point(m1).unwrap() - x).length() < (curve.point(m2).unwrap() - x).length() {
+                    hi = m2;
+                } else {
+                    lo = m1;
+                }
+            }
+            out[j] = out[j].max((curve.point(0.5 * (lo + hi)).unwrap() - x).length());
+        }
+    }
+    out
+}
+
+fn on_cone(c: &Connection, apex: DVec3, slope: f64) -> f64 {
+    let (a, b) = c.surface.domain_t();
+    let mut worst = 0.0f64;
+    for k in 0..=64 {
+        for u in [0.0, 0.3, 0.7, 1.0] {
+            let p = c.surface.point(a + (b - a) * k as f64 / 64.0, u).unwrap() - apex;
+            worst = worst.max((p.x.hypot(p.y) - slope * p.z).abs());
+        }
+    }
+    worst
+}
+
+#[test]
+fn coaxial_circles_give_the_cone_exactly() {
+    for (r0, r1, h) in [(1.0, 2.0, 1.0), (3.0, 0.5, 2.0)] {
+        let (c0, c1) = (horizontal(r0, r0, 0.0), horizontal(r1, r1, h));
+        for continuity in BOTH {
+            let c = connect(&c0, &c1, &ConnectOptions::new(continuity, 1e-9)).unwrap();
+            // Apex where the radius r0 + (r1 − r0)·z/h vanishes.
+            let z = -r0 * h / (r1 - r0);
+            let slope = (r1 - r0).abs() / h;
+            assert!(on_cone(&c, DVec3::new(0.0, 0.0, z), slope) < 1e-14 * r0.max(r1) * 4.0);
+            assert!(c.closed && c.patches() <= 4 && c.cusps.is_empty(), "{:?}", c.breakpoints);
+            assert!(c.max_angle_error < 1e-13);
+        }
+    }
+}
+
+#[test]
+fn translated_ellipses_give_the_cylinder_exactly() {
+    let c0 = horizontal(1.5, 0.8, 0.0);
+    let c1 = ellipse(1.5, 0.8, DVec3::new(0.3, -0.2, 1.0), DVec3::X, DVec3::Y);
+    for continuity in BOTH {
+        let c = connect(&c0, &c1, &ConnectOptions::new(continuity, 1e-9)).unwrap();
+        assert!(c.patches() <= 4);
+        let (a, b) = c.surface.domain_t();
+        for k in 0..=64 {
+            for u in [0.0, 0.5, 1.0] {
+                let p = c.surface.point(a + (b - a) * k as f64 / 64.0, u).unwrap();
+                // Undo the translation along the axis (0.3, −0.2, 1).
+                let q = p - p.z * DVec3::new(0.3, -0.2, 1.0);
+                let r = (q.x / 1.5).hypot(q.y / 0.8);
+                assert!((r - 1.0).abs() < 1e-14, "{continuity:?} {p}");
+            }
+        }
+        assert!(c.max_boundary_error[0].max(c.max_boundary_error[1]) < 1e-14);
+    }
+}
+
+/// The parabola X_s(t) = ((2t + s)/3, (t² + 2st)/3, s·t²) in the osculating
+/// plane at s of the twisted cubic (t, t², t³), over t ∈ [a, b].
+fn parabola(s: f64, a: f64, b: f64) -> BSplineCurve {
+    // Bézier points of the quadratic on [a, b] from its blossom.
+    let x = |t: f64, u: f64| DVec3::new((t + u + s) / 3.0, (t * u + s * (t + u)) / 3.0, s * t * u);
+    let bez = BezierCurve::from_weighted(&[x(a, a), x(a, b), x(b, b)], &[1.0; 3]).unwrap();
+    let spline = BSplineCurve::from_bezier(&bez);
+    spline.reparameterized(a, b).unwrap()
+}
+
+#[test]
+fn the_class_3_tangent_surface_is_exact_with_one_g2_patch() {
+    let (c0, c1) = (parabola(2.0, -1.0, 1.0), parabola(3.0, -1.0, 1.0));
+    let mut o = ConnectOptions::new(Smoothness::G2, 1e-10);
+    o.start = Some((0.0, 0.0));
+    let c = connect(&c0, &c1, &o).unwrap();
+    assert_eq!(c.breakpoints, vec![-1.0, 1.0]);
+    assert!(c.max_boundary_error[0].max(c.max_boundary_error[1]) < 1e-14, "{:?}", c.max_boundary_error);
+    assert!(c.max_angle_error < 1e-13);
+    // Each generator is a tangent of the twisted cubic: it meets c(t).
+    for k in 0..=10 {
+        let t = -1.0 + 0.2 * k as f64;
+        let (p, q) = (c.surface.point(t, 0.0).unwrap(), c.surface.point(t, 1.0).unwrap());
+        let d = (q - p).normalize();
+        let foot = DVec3::new(t, t * t, t * t * t) - p;
+        assert!(foot.cross(d).length() < 1e-13, "{t}");
+    }
+}
+
+#[test]
+fn circle_to_ellipse_meets_the_tolerance() {
+    let (c0, c1) = (horizontal(1.0, 1.0, 0.0), horizontal(1.5, 0.8, 1.0));
+    for continuity in BOTH {
+        let c = connect(&c0, &c1, &ConnectOptions::new(continuity, 1e-6)).unwrap();
+        assert_eq!(c.cusps.len(), 4);
+        for (x, y) in c.cusps.iter().zip([0.0, 1.0, 2.0, 3.0]) {
+            assert!((x - y).abs() < 1e-9, "{:?}", c.cusps);
+        }
+        assert!(c.max_boundary_error[0].max(c.max_boundary_error[1]) <= 1e-6);
+        let sampled = sampled_errors(&c, &c0, &c1);
+        for j in 0..2 {
+            assert!(sampled[j] <= c.max_boundary_error[j] * (1.0 + 1e-3) + 1e-15, "{sampled:?} {:?}", c.max_boundary_error);
+        }
+        assert!(c.surface.is_developable(1e-9).unwrap());
+        for cusp in &c.cusps {
+            assert!(c.breakpoints.iter().any(|b| (b - cusp).abs() < 1e-12));
+        }
+    }
+}
+
+#[test]
+fn uniform_g1_errors_fall_with_the_patch_count() {
+    let (c0, c1) = (horizontal(1.0, 1.0, 0.0), horizontal(1.5, 0.8, 1.0));
+    let run = |n| {
+        let mut o = ConnectOptions::new(Smoothness::G1, 1.0);
+        o.patches = Some(n);
+        connect(&c0, &c1, &o).unwrap()
+    };
+    let (e8, e64) = (run(8), run(64));
+    // Order ≥ 3 for the distance: 8³ = 512.
+    assert!(e64.max_boundary_error[1] * 512.0 < e8.max_boundary_error[1], "{:?} {:?}", e8.max_boundary_error, e64.max_boundary_error);
+    // Two patches: parallel end tangents, no (2, 1) patch.
+    let mut o = ConnectOptions::new(Smoothness::G1, 1.0);
+    o.patches = Some(2);
+    assert!(matches!(connect(&c0, &c1, &o), Err(Error::HermiteInterval { .. })));
+}
+
+#[test]
+fn non_parallel_planes_connect() {
+    let c0 = horizontal(1.0, 1.0, 0.0);
+    let tilt = DVec3::new(0.0, 0.3f64.cos(), 0.3f64.sin());
+    let c1 = ellipse(1.2, 0.9, DVec3::new(0.1, 0.0, 1.5), DVec3::X, tilt);
+    for continuity in BOTH {
+        let c = connect(&c0, &c1, &ConnectOptions::new(continuity, 1e-6)).unwrap();
+        let sampled = sampled_errors(&c, &c0, &c1);
+        assert!(sampled[0].max(sampled[1]) <= 1e-6 * (1.0 + 1e-3), "{sampled:?}");
+        assert!(c.surface.is_developable(1e-9).unwrap());
+    }
+}
+
+#[test]
+fn bad_input_is_named() {
+    let c0 = horizontal(1.0, 1.0, 0.0);
+    // Both curves in one plane.
+    let flat = horizontal(2.0, 2.0, 0.0);
+    assert!(connect(&c0, &flat, &ConnectOptions::new(Smoothness::G1, 1e-6)).is_err());
+    // Open arcs whose end tangents do not meet: half of each circle, the
+    // second one rotated.
+    let half = |r: f64, z: f64, rot: f64| {
+        let e = ellipse(r, r, DVec3::new(0.0, 0.0, z), DVec3::new(rot.cos(), rot.sin(), 0.0),
+            DVec3::new(-rot.sin(), rot.cos(), 0.0));
+        e.segment(0.0, 2.0).unwrap()
+    };
+    let mut o = ConnectOptions::new(Smoothness::G1, 1e-6);
+    o.start = Some((1.0, 0.8));
+    let e = connect(&half(1.0, 0.0, 0.0), &half(2.0, 1.0, 0.4), &o).unwrap_err();
+    assert!(matches!(e, Error::Connect(ConnectDefect::IncompatibleEnd { .. })), "{e}");
+    // A tolerance that cannot be met with two patches.
+    let mut o = ConnectOptions::new(Smoothness::G2, 1e-12);
+    o.max_patches = 6;
+    let e = connect(&c0, &horizontal(1.5, 0.8, 1.0), &o).unwrap_err();
+    assert!(matches!(e, Error::Connect(ConnectDefect::ToleranceNotMet { .. })), "{e}");
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(connect(&c0, &horizontal(1.5, 0.8, 1.0), &ConnectOptions::new(Smoothness::G1, bad)).is_err());
+    }
+}
+
+proptest! {
+    #![proptest_config(config(CASES / 16))]
+
+    /// Random convex closed curves in parallel planes: the reported errors
+    /// bound the independently sampled ones and meet the tolerance.
+    #[test]
+    fn random_ellipse_pairs_connect_within_the_reported_error(
+        a0 in 0.6..1.6f64, b0 in 0.6..1.6f64, a1 in 0.6..1.6f64, b1 in 0.6..1.6f64,
+        dx in -0.2..0.2f64, dy in -0.2..0.2f64, h in 0.5..2.0f64, g2 in any::<bool>(),
+    ) {
+        let c0 = horizontal(a0, b0, 0.0);
+        let c1 = ellipse(a1, b1, DVec3::new(dx, dy, h), DVec3::X, DVec3::Y);
+        let continuity = if g2 { Smoothness::G2 } else { Smoothness::G1 };
+        let c = match connect(&c0, &c1, &ConnectOptions::new(continuity, 1e-5)) {
+            Ok(c) => c,
+            // A cuspidal edge between the planes is a property of the data.
+            Err(Error::CuspidalEdge { .. }) => return Err(TestCaseError::reject("cuspidal edge")),
+            Err(e) => return Err(TestCaseError::fail(format!("{e}"))),
+        };
+        let sampled = sampled_errors(&c, &c0, &c1);
+        for j in 0..2 {
+            prop_assert!(c.max_boundary_error[j] <= 1e-5);
+            prop_assert!(sampled[j] <= c.max_boundary_error[j] * (1.0 + 1e-3) + 1e-15, "{:?} {:?}", sampled, c.max_boundary_error);
+        }
+        prop_assert!(c.surface.is_developable(1e-9).unwrap());
+    }
+}
