@@ -357,6 +357,24 @@ pub enum Error {
     /// The connecting developable of two curves ([`Envelope`](crate::Envelope),
     /// §6) cannot be traced or evaluated: the correspondence θ ↦ φ fails.
     Envelope(EnvelopeDefect),
+    /// A point curve is not planar ([`plane_of`](crate::plane_of)): a control
+    /// point lies farther from the fitted plane than the tolerance (a
+    /// control vector at infinity: its direction's angle with the plane
+    /// times the curve's size).
+    NotPlanar {
+        /// The largest distance of a control point from the fitted plane.
+        deviation: f64,
+        /// The accepted distance.
+        tolerance: f64,
+    },
+    /// A point curve lies on more than one plane ([`plane_of`](crate::plane_of)):
+    /// it is straight or a single point, so its plane is not unique
+    /// (ratio: the third singular value of its rescaled control vectors
+    /// over the first).
+    PlaneNotUnique {
+        /// σ₃/σ₁ of the rescaled control vectors.
+        ratio: f64,
+    },
 }
 
 /// Why the correspondence θ ↦ φ of a connecting developable
@@ -401,6 +419,17 @@ pub enum EnvelopeDefect {
         /// The parameter φ of the second curve.
         phi: f64,
     },
+    /// No plane touching both curves at θ with both curves on one side
+    /// ([`Envelope::trace_convex`](crate::Envelope::trace_convex)): every
+    /// root φ of F(θ, ·) gives a plane that cuts a curve (worst: the best
+    /// root's worst-case signed distance relative to the size, below
+    /// −10⁻⁹; −∞ when F(θ, ·) has no root at all).
+    NoSupportingPlane {
+        /// The parameter θ of the first curve.
+        theta: f64,
+        /// The best worst-case scale-free signed distance found.
+        worst: f64,
+    },
 }
 
 impl fmt::Display for EnvelopeDefect {
@@ -423,6 +452,10 @@ impl fmt::Display for EnvelopeDefect {
             EnvelopeDefect::NoTangentPlane { theta, phi } => write!(
                 f,
                 "no tangent plane at θ = {theta}, φ = {phi}: the points coincide or the tangent of the first curve runs along the generator"
+            ),
+            EnvelopeDefect::NoSupportingPlane { theta, worst } => write!(
+                f,
+                "no plane touching both curves at θ = {theta} has both curves on one side (best worst-case distance {worst:e})"
             ),
         }
     }
@@ -1169,6 +1202,17 @@ impl fmt::Display for Error {
             ),
             Error::OsculatingConic(defect) => write!(f, "osculating conic: {defect}"),
             Error::Envelope(defect) => write!(f, "connecting developable: {defect}"),
+            Error::NotPlanar {
+                deviation,
+                tolerance,
+            } => write!(
+                f,
+                "the curve is not planar: a control point lies {deviation:e} from the fitted plane (tolerance {tolerance:e})"
+            ),
+            Error::PlaneNotUnique { ratio } => write!(
+                f,
+                "the curve is straight or a point: its plane is not unique (σ₃/σ₁ = {ratio:e})"
+            ),
             Error::TangentPatchAtInfinity { t } => write!(
                 f,
                 "the tangent-developable patch reaches infinity at t = {t}"

@@ -92,7 +92,7 @@ pub use curve::{
     BSplineCurve, BezierCurve, BezierSegment, Continuity, CurveForm, DualBSpline, DualBezier,
     G2Continuation, KnotVector, Level, MAX_CONTACT_ORDER, MAX_DEGREE, OsculantContact,
     OsculatingConics, PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
-    contact_order, geometric_continuity, osculant_contact,
+    contact_order, geometric_continuity, is_closed, osculant_contact,
 };
 pub use design::hermite_g1;
 pub use design::{
@@ -101,7 +101,10 @@ pub use design::{
     cubic_developable_through_conics, section_blossom, tangent_plane_conic,
     to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
 };
-pub use design::{Envelope, EnvelopeFrame, HermiteEnd, TraceEnd, TraceOptions, direct_patch};
+pub use design::{
+    Envelope, EnvelopeFrame, EnvelopeJet, HermiteEnd, TraceEnd, TraceOptions, direct_patch,
+    plane_of,
+};
 pub use design::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
@@ -136,12 +139,13 @@ pub use surface::{
 pub mod prelude {
     pub use crate::{
         BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
-        DualBSpline, DualBezier, Edge, Element, Envelope, EnvelopeFrame, Error, FrameChoice,
-        G2Continuation, HermiteEnd, KnotVector, Line, Mesh, Orientation, OsculatingConics, Plane,
-        PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline,
-        RationalBezier, RationalCurve, RationalSurface, ReducedPatch, ScalarBezier,
-        ToTensorProduct, TraceEnd, TraceOptions, contact_order, developability_defect,
-        direct_patch, geometric_continuity, hermite_g1, orient_planes, osculant_contact,
-        to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch, wedge,
+        DualBSpline, DualBezier, Edge, Element, Envelope, EnvelopeFrame, EnvelopeJet, Error,
+        FrameChoice, G2Continuation, HermiteEnd, KnotVector, Line, Mesh, Orientation,
+        OsculatingConics, Plane, PlaneCurve, Point, PointCurve, PointCurveDevelopables,
+        Projectivity, RationalBSpline, RationalBezier, RationalCurve, RationalSurface,
+        ReducedPatch, ScalarBezier, ToTensorProduct, TraceEnd, TraceOptions, contact_order,
+        developability_defect, direct_patch, geometric_continuity, hermite_g1, is_closed,
+        orient_planes, osculant_contact, plane_of, to_tensor_product_reduced,
+        to_tensor_product_reduced_with, trimmed_patch, wedge,
     };
 }

@@ -11,6 +11,7 @@
 mod bezier;
 mod blossom;
 mod bspline;
+mod closed;
 mod conic;
 mod continuity;
 mod curve_eq;
@@ -26,6 +27,7 @@ mod roots;
 
 pub use bezier::{BezierCurve, DualBezier, RationalBezier};
 pub use bspline::{BSplineCurve, BezierSegment, DualBSpline, RationalBSpline};
+pub use closed::is_closed;
 pub use continuity::{Continuity, geometric_continuity};
 pub use form::CurveForm;
 pub use joins::{

@@ -62,8 +62,9 @@ impl Default for TraceOptions {
 pub enum TraceEnd {
     /// The trace reached the end of C₀'s domain.
     Complete,
-    /// φ reached the end of C₁'s domain at this θ (C₁ is not wrapped
-    /// around, even when it is closed).
+    /// φ reached the end of C₁'s domain at this θ. Only an open C₁ ends:
+    /// a closed one ([`is_closed`](crate::is_closed)) is followed through
+    /// its seam periodically.
     SecondCurveEnds {
         /// The last θ of the trace on this side.
         theta: f64,
@@ -159,30 +160,34 @@ pub struct Envelope<A, B> {
     samples: Vec<(f64, f64)>,
     ends: [TraceEnd; 2],
     tolerance: f64,
+    /// The period of φ when C₁ is closed (the length of its domain).
+    period: Option<f64>,
 }
 
 /// The values of F and its partial derivatives at (θ, φ), with the
 /// Cartesian data they came from.
-struct Eval {
-    f: f64,
-    f_theta: f64,
-    f_phi: f64,
-    residual: f64,
-    fold: bool,
-    p0: DVec3,
-    d0: DVec3,
-    p1: DVec3,
-    d1: DVec3,
+pub(super) struct Eval {
+    pub(super) f: f64,
+    pub(super) f_theta: f64,
+    pub(super) f_phi: f64,
+    pub(super) residual: f64,
+    pub(super) fold: bool,
+    pub(super) p0: DVec3,
+    pub(super) d0: DVec3,
+    pub(super) p1: DVec3,
+    pub(super) d1: DVec3,
 }
 
-fn det(a: DVec3, b: DVec3, c: DVec3) -> f64 {
+pub(super) fn det(a: DVec3, b: DVec3, c: DVec3) -> f64 {
     a.dot(b.cross(c))
 }
 
 impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
     /// Traces the branch of F(θ, φ) = 0 through `start` = (θ₀, φ₀) over the
     /// whole domain of C₀, forward and backward from θ₀, or on each side
-    /// until φ reaches the end of C₁'s domain ([`Envelope::ends`]).
+    /// until φ reaches the end of C₁'s domain ([`Envelope::ends`]). When C₁
+    /// is closed ([`is_closed`](crate::is_closed)) φ runs on through its seam
+    /// periodically and the trace never stops at C₁'s domain end.
     ///
     /// ```text
     /// φ̃ = φₖ + h·φ′(θₖ),  φ ← φ − F/F_φ  (Newton),  else a sign change of F near φ̃
@@ -236,13 +241,7 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
         check_in(start.0, c0.domain(), Parameter::T)?;
         check_in(start.1, c1.domain(), Parameter::U)?;
         check_not_coplanar(c0.control_vectors(), c1.control_vectors())?;
-        let mut e = Envelope {
-            c0: c0.clone(),
-            c1: c1.clone(),
-            samples: Vec::new(),
-            ends: [TraceEnd::Complete; 2],
-            tolerance: options.tolerance,
-        };
+        let mut e = Envelope::untraced(c0, c1, options.tolerance);
         let phi0 = e.correct(start.0, start.1, None)?;
         e.eval(start.0, phi0)?; // fold and tangent-plane checks at the start
         let grid = theta_grid(c0, options.steps_per_span);
@@ -264,7 +263,9 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
     }
 
     /// The traced samples (θ, φ), in increasing θ; every distinct knot of
-    /// C₀ inside the traced range is one of them.
+    /// C₀ inside the traced range is one of them. For a closed C₁ the φ are
+    /// unwrapped (continuous, possibly outside C₁'s domain; C₁ is evaluated
+    /// at φ modulo its period).
     ///
     /// ```text
     /// F(θᵢ, φᵢ) = 0 within the trace tolerance
@@ -329,7 +330,8 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
 
     /// The corresponding parameter φ(θ): interpolated linearly between the
     /// samples, then refined by Newton's method on F(θ, ·) (bracketing
-    /// between the neighbouring samples' φ as fallback).
+    /// between the neighbouring samples' φ as fallback). For a closed C₁
+    /// the value is wrapped into C₁'s domain (see [`Envelope::samples`]).
     ///
     /// ```text
     /// F(θ, φ(θ)) = 0
@@ -374,7 +376,40 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
             lo.1
         };
         let bracket = (lo.1.min(hi.1), lo.1.max(hi.1));
-        self.correct(theta, guess, Some(bracket))
+        Ok(self.wrap(self.correct(theta, guess, Some(bracket))?))
+    }
+
+    /// φ wrapped into C₁'s domain when C₁ is closed (the identity otherwise).
+    pub(crate) fn wrap(&self, phi: f64) -> f64 {
+        match self.period {
+            Some(p) => {
+                let s = self.c1.domain().0;
+                let w = s + (phi - s).rem_euclid(p);
+                if w >= s + p { s } else { w }
+            }
+            None => phi,
+        }
+    }
+
+    /// φ clamped to C₁'s domain when C₁ is open (the identity when closed).
+    fn clamp_phi(&self, phi: f64) -> f64 {
+        match self.period {
+            Some(_) => phi,
+            None => {
+                let (s, t) = self.c1.domain();
+                phi.clamp(s, t)
+            }
+        }
+    }
+
+    /// The first curve C₀.
+    pub(crate) fn first(&self) -> &A {
+        &self.c0
+    }
+
+    /// The second curve C₁.
+    pub(crate) fn second(&self) -> &B {
+        &self.c1
     }
 
     /// Everything at θ: φ, φ′, P₀, P₁, the tangent plane, the generator and
@@ -471,10 +506,27 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
         Ok(self.at(theta)?.regression_point)
     }
 
+    /// An envelope with no samples yet (for root finding on F before a
+    /// trace); the period is set when C₁ is closed.
+    pub(super) fn untraced(c0: &A, c1: &B, tolerance: f64) -> Self
+    where
+        A: Clone,
+        B: Clone,
+    {
+        Envelope {
+            c0: c0.clone(),
+            c1: c1.clone(),
+            samples: Vec::new(),
+            ends: [TraceEnd::Complete; 2],
+            tolerance,
+            period: crate::is_closed(c1).then(|| c1.domain().1 - c1.domain().0),
+        }
+    }
+
     /// F and its partials at (θ, φ), with the fold test.
-    fn eval(&self, theta: f64, phi: f64) -> Result<Eval, Error> {
+    pub(super) fn eval(&self, theta: f64, phi: f64) -> Result<Eval, Error> {
         let [p0, d0, dd0, _] = self.c0.cartesian_derivatives(theta)?;
-        let [p1, d1, dd1, _] = self.c1.cartesian_derivatives(phi)?;
+        let [p1, d1, dd1, _] = self.c1.cartesian_derivatives(self.wrap(phi))?;
         let d = p1 - p0;
         let f = det(d, d0, d1);
         let f_theta = det(d, dd0, d1);
@@ -503,7 +555,7 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
     }
 
     /// The frame at a solved (θ, φ).
-    fn frame(&self, theta: f64, phi: f64) -> Result<EnvelopeFrame, Error> {
+    pub(super) fn frame(&self, theta: f64, phi: f64) -> Result<EnvelopeFrame, Error> {
         let e = self.eval(theta, phi)?;
         if e.fold {
             return Err(Error::Envelope(EnvelopeDefect::Fold { theta, phi }));
@@ -535,7 +587,7 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
     /// in `bracket` (or in a window around the guess).
     fn correct(&self, theta: f64, guess: f64, bracket: Option<(f64, f64)>) -> Result<f64, Error> {
         let (s, t) = self.c1.domain();
-        let mut phi = guess.clamp(s, t);
+        let mut phi = self.clamp_phi(guess);
         let mut best = f64::INFINITY;
         for _ in 0..NEWTON_ITERATIONS {
             let e = self.eval(theta, phi)?;
@@ -546,7 +598,7 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
             if e.f_phi == 0.0 {
                 break;
             }
-            let next = (phi - e.f / e.f_phi).clamp(s, t);
+            let next = self.clamp_phi(phi - e.f / e.f_phi);
             if !next.is_finite() {
                 break;
             }
@@ -555,7 +607,8 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
         let window = 0.05 * (t - s);
         let (lo, hi) = bracket.unwrap_or((guess - window, guess + window));
         let widen = 1e-3 * (t - s);
-        match self.bisect(theta, (lo - widen).max(s), (hi + widen).min(t), guess)? {
+        let (lo, hi) = (self.clamp_phi(lo - widen), self.clamp_phi(hi + widen));
+        match self.bisect(theta, lo, hi, guess)? {
             Some(phi) => Ok(phi),
             None => Err(Error::Envelope(EnvelopeDefect::NoConvergence {
                 theta,
@@ -635,7 +688,7 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
                 };
                 let step = next_th - th;
                 let raw = ph + step * slope;
-                let predicted = raw.clamp(s, t);
+                let predicted = self.clamp_phi(raw);
                 if raw != predicted && (predicted - ph).abs() <= 1e-9 * (t - s) {
                     // φ is at the end of C₁'s domain and moves on out of it.
                     if self.correct(next_th, predicted, None).is_err() {
@@ -670,7 +723,7 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
                         h = 0.5 * step;
                         halvings += 1;
                     }
-                    None if (ph - s).min(t - ph) <= 1e-6 * (t - s) => {
+                    None if self.period.is_none() && (ph - s).min(t - ph) <= 1e-6 * (t - s) => {
                         return Ok((out, TraceEnd::SecondCurveEnds { theta: th }));
                     }
                     None => {
@@ -703,7 +756,7 @@ fn check_in(value: f64, (start, end): (f64, f64), parameter: Parameter) -> Resul
 
 /// The θ-grid: every distinct knot of C₀'s domain and `steps` uniform
 /// points per span between them.
-fn theta_grid<A: RationalCurve>(c0: &A, steps: usize) -> Vec<f64> {
+pub(super) fn theta_grid<A: RationalCurve>(c0: &A, steps: usize) -> Vec<f64> {
     let mut knots = Vec::new();
     c0.visit_bezier_pieces(&mut |a, b, _| {
         if knots.is_empty() {

@@ -11,8 +11,10 @@
 mod class3;
 mod direct;
 mod envelope;
+mod envelope_jet;
 mod free;
 mod hermite;
+mod planarity;
 mod reduce;
 mod section_blossom;
 mod trim;
@@ -23,8 +25,10 @@ pub use class3::{
 };
 pub use direct::{HermiteEnd, direct_patch};
 pub use envelope::{Envelope, EnvelopeFrame, TraceEnd, TraceOptions};
+pub use envelope_jet::EnvelopeJet;
 pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use hermite::hermite_g1;
+pub use planarity::plane_of;
 pub use reduce::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,
     to_tensor_product_reduced, to_tensor_product_reduced_with,

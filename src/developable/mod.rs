@@ -24,7 +24,7 @@ mod plane_curve;
 mod point_developables;
 mod products;
 mod section;
-mod svd;
+pub(crate) mod svd;
 
 pub(crate) use classify::classify;
 pub(crate) use convexity::convexity_criterion;

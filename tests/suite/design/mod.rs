@@ -7,11 +7,13 @@
 //! * `class3`: conics on class-3 developables and the cubic developable
 //!   through two conics (§5, eq. 14–16);
 //! * `envelope`: the developable connecting two curves, traced (§6);
+//! * `envelope_jet`: its second-order data, cusps and convex start (§6);
 //! * `free`: the developables duality gives for free (§2).
 
 mod class3;
 mod direct;
 mod envelope;
+mod envelope_jet;
 mod free;
 mod hermite;
 mod reduce;
