@@ -92,7 +92,7 @@ pub use curve::{
     BSplineCurve, BezierCurve, BezierSegment, Continuity, CurveForm, DualBSpline, DualBezier,
     G2Continuation, KnotVector, Level, MAX_CONTACT_ORDER, MAX_DEGREE, OsculantContact,
     OsculatingConics, PointCurve, RationalBSpline, RationalBezier, RationalCurve, bernstein,
-    contact_order, geometric_continuity, osculant_contact,
+    contact_order, geometric_continuity, is_closed, osculant_contact,
 };
 pub use design::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ConicJoin, CubicThroughConics,
@@ -100,19 +100,22 @@ pub use design::{
     cubic_developable_through_conics, section_blossom, tangent_plane_conic,
     to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
 };
-pub use design::{Envelope, EnvelopeFrame, HermiteEnd, TraceEnd, TraceOptions, direct_patch};
+pub use design::{CONNECT_MAX_PATCHES, ConnectOptions, Connection, Smoothness, connect};
+pub use design::{
+    Envelope, EnvelopeFrame, EnvelopeJet, HermiteEnd, TraceEnd, TraceOptions, direct_patch,
+    plane_of,
+};
 pub use design::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use design::{hermite_g1, hermite_g2, hermite_g2_cubic};
-pub use design::{CONNECT_MAX_PATCHES, ConnectOptions, Connection, Smoothness, connect};
 pub use developable::{
     Bisector, CLASSIFICATION_TOLERANCE, Classification, Conversion, DevelopableKind, FrameChoice,
     Orientation, PlaneCurve, PointCurveDevelopables, SectionLines, TwoViewTraces,
     default_frame_planes, orient_planes, two_view_traces,
 };
 pub use error::{
-    Argument, ConicCondition, ConicDefect, Counted, DirectPatchDefect, ElementDefect,
-    ConnectDefect, EnvelopeDefect, Error, G2HermiteDefect, Index, Parameter, ReferencePlane, TrimCurve,
-    TwoViewDefect, Undefined,
+    Argument, ConicCondition, ConicDefect, ConnectDefect, Counted, DirectPatchDefect,
+    ElementDefect, EnvelopeDefect, Error, G2HermiteDefect, Index, Parameter, ReferencePlane,
+    TrimCurve, TwoViewDefect, Undefined,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
@@ -137,14 +140,15 @@ pub use surface::{
 /// ```
 pub mod prelude {
     pub use crate::{
-        BSplineCurve, BezierCurve, Bisector, Continuity, Conversion, CurveForm, DevelopableKind,
-        DualBSpline, DualBezier, Edge, Element, Envelope, EnvelopeFrame, Error, FrameChoice,
-        G2Continuation, HermiteEnd, KnotVector, Line, Mesh, Orientation, OsculatingConics, Plane,
-        PlaneCurve, Point, PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline,
-        RationalBezier, RationalCurve, RationalSurface, ReducedPatch, ScalarBezier,
-        ToTensorProduct, TraceEnd, TraceOptions, contact_order, developability_defect,
-        direct_patch, geometric_continuity, hermite_g1, hermite_g2, hermite_g2_cubic,
-        orient_planes, osculant_contact, to_tensor_product_reduced, to_tensor_product_reduced_with,
+        BSplineCurve, BezierCurve, Bisector, ConnectOptions, Connection, Continuity, Conversion,
+        CurveForm, DevelopableKind, DualBSpline, DualBezier, Edge, Element, Envelope,
+        EnvelopeFrame, EnvelopeJet, Error, FrameChoice, G2Continuation, HermiteEnd, KnotVector,
+        Line, Mesh, Orientation, OsculatingConics, Plane, PlaneCurve, Point, PointCurve,
+        PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier, RationalCurve,
+        RationalSurface, ReducedPatch, ScalarBezier, Smoothness, ToTensorProduct, TraceEnd,
+        TraceOptions, connect, contact_order, developability_defect, direct_patch,
+        geometric_continuity, hermite_g1, hermite_g2, hermite_g2_cubic, is_closed, orient_planes,
+        osculant_contact, plane_of, to_tensor_product_reduced, to_tensor_product_reduced_with,
         trimmed_patch, wedge,
     };
 }

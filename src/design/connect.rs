@@ -238,7 +238,11 @@ pub fn connect(
             let mut spans = Vec::with_capacity(n);
             for k in 0..n {
                 let a = ts + (te - ts) * k as f64 / n as f64;
-                let b = if k + 1 == n { te } else { ts + (te - ts) * (k + 1) as f64 / n as f64 };
+                let b = if k + 1 == n {
+                    te
+                } else {
+                    ts + (te - ts) * (k + 1) as f64 / n as f64
+                };
                 spans.push(ctx.span(a, b).map_err(|e| Error::HermiteInterval {
                     index: k,
                     cause: Box::new(e),
@@ -277,7 +281,11 @@ fn check_options(o: &ConnectOptions) -> Result<(), Error> {
             value: o.angle_tolerance,
         });
     }
-    for (count, min) in [(o.max_patches, 1), (o.samples, 4), (o.patches.unwrap_or(1), 1)] {
+    for (count, min) in [
+        (o.max_patches, 1),
+        (o.samples, 4),
+        (o.patches.unwrap_or(1), 1),
+    ] {
         if count < min || count > CONNECT_MAX_PATCHES {
             return Err(Error::InvalidArgument {
                 what: Argument::Count,
@@ -318,7 +326,11 @@ fn check_ends(
         let phi = env.phi(theta)?;
         let at_end = (phi - a1).abs().min((phi - b1).abs()) <= tol * (b1 - a1);
         if !on_end(theta) || !at_end {
-            return Err(Error::Connect(ConnectDefect::IncompatibleEnd { end, theta, phi }));
+            return Err(Error::Connect(ConnectDefect::IncompatibleEnd {
+                end,
+                theta,
+                phi,
+            }));
         }
     }
     Ok(())
@@ -363,7 +375,10 @@ fn refine(ctx: &Context<'_>, initial: Vec<f64>, o: &ConnectOptions) -> Result<Ve
             pending.push((a, m));
         };
         match ctx.span(a, b) {
-            Ok(s) if s.distance[0].max(s.distance[1]) <= o.tolerance && s.angle <= o.angle_tolerance => {
+            Ok(s)
+                if s.distance[0].max(s.distance[1]) <= o.tolerance
+                    && s.angle <= o.angle_tolerance =>
+            {
                 done.push(s);
             }
             result => {
@@ -429,7 +444,8 @@ impl Context<'_> {
                     let (t0, t1) = (ca.control_vectors()[0], cb.control_vectors()[0]);
                     DualBezier::new(vec![t0, w * m, t1])?.to_tensor_product(self.alpha, self.beta)
                 } else {
-                    let end = |f: &crate::EnvelopeFrame| HermiteEnd::new(f.generator, f.tangent_plane);
+                    let end =
+                        |f: &crate::EnvelopeFrame| HermiteEnd::new(f.generator, f.tangent_plane);
                     direct_patch(self.alpha, self.beta, end(&ja.frame), end(&jb.frame))
                 }
             }
@@ -542,7 +558,11 @@ fn foot<C: PointCurve>(
 ) -> Result<(f64, f64), Error> {
     let (s, e) = curve.domain();
     let pad = 0.5 * (hi - lo);
-    let (lo, hi) = if periodic { (lo - pad, hi + pad) } else { ((lo - pad).max(s), (hi + pad).min(e)) };
+    let (lo, hi) = if periodic {
+        (lo - pad, hi + pad)
+    } else {
+        ((lo - pad).max(s), (hi + pad).min(e))
+    };
     let wrap = |t: f64| {
         if periodic {
             s + (t - s).rem_euclid(e - s)
@@ -572,4 +592,3 @@ fn foot<C: PointCurve>(
     }
     Ok((wrap(best.0), best.1))
 }
-

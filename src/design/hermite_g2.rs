@@ -163,8 +163,16 @@ pub fn hermite_g2_cubic(start: &DualBezier, end: &DualBezier) -> Result<DualBezi
         }
     };
     // B₁ ∈ pencil(g₀) through R₁; B₂ ∈ pencil(g₁) through R₀.
-    let b1 = on(0)(pencil_plane_through(j0.planes[0], j0.planes[1], j1.regression))?;
-    let b2 = on(1)(pencil_plane_through(j1.planes[0], j1.planes[1], j0.regression))?;
+    let b1 = on(0)(pencil_plane_through(
+        j0.planes[0],
+        j0.planes[1],
+        j1.regression,
+    ))?;
+    let b2 = on(1)(pencil_plane_through(
+        j1.planes[0],
+        j1.planes[1],
+        j0.regression,
+    ))?;
     solve_weights(&j0, &j1, b1, b2)
 }
 
@@ -195,7 +203,13 @@ fn conical(j0: &Jet, j1: &Jet) -> Option<DVec4> {
     let r = g[1][0] * g[1][0] + g[1][1] * g[1][1];
     // Largest eigenvector of [[p, q], [q, r]].
     let l = 0.5 * (p + r) + (0.25 * (p - r) * (p - r) + q * q).sqrt();
-    let (x, y) = if q.abs() > 1e-300 { (q, l - p) } else if p >= r { (1.0, 0.0) } else { (0.0, 1.0) };
+    let (x, y) = if q.abs() > 1e-300 {
+        (q, l - p)
+    } else if p >= r {
+        (1.0, 0.0)
+    } else {
+        (0.0, 1.0)
+    };
     let m = x * a0 + y * b0;
     let len = m.length();
     (len > 0.0 && len.is_finite()).then(|| m / len)
@@ -212,7 +226,10 @@ fn orthonormal_pencil(a: DVec4, b: DVec4) -> (DVec4, DVec4) {
 /// (1/2 for a conic in the basis (τ₀, w·M, τ₁)) matches both ends:
 /// w² = ‖τ₀‖‖τ₁‖/(2K), K the geometric mean of the ends' invariants in the
 /// unit basis (τ̂, M, τ̂′). Errors when the invariants have opposite signs.
-pub(crate) fn conic_weight(start: &DualBezier, end: &DualBezier) -> Result<Option<(DVec4, f64)>, Error> {
+pub(crate) fn conic_weight(
+    start: &DualBezier,
+    end: &DualBezier,
+) -> Result<Option<(DVec4, f64)>, Error> {
     let (j0, j1) = (jet(start, 0)?, jet(end, 1)?);
     let Some(m) = conical(&j0, &j1) else {
         return Ok(None);
@@ -224,7 +241,10 @@ pub(crate) fn conic_weight(start: &DualBezier, end: &DualBezier) -> Result<Optio
     let k = (k0 * k1).sqrt().copysign(k0);
     let w2 = j0.plane.length() * j1.plane.length() / (2.0 * k);
     if !(k0 * k1 > 0.0 && w2 > 0.0 && w2.is_finite()) {
-        return Err(Error::G2Hermite(G2HermiteDefect::Shape { end: 0, value: k0 }));
+        return Err(Error::G2Hermite(G2HermiteDefect::Shape {
+            end: 0,
+            value: k0,
+        }));
     }
     Ok(Some((m, w2.sqrt())))
 }
@@ -240,7 +260,10 @@ fn conical_cubic(j0: &Jet, j1: &Jet, m: DVec4) -> Result<DualBezier, Error> {
     let k1 = shape(j1, m, t0, 1)?;
     let w2 = j0.plane.length() * j1.plane.length() / (2.0 * (k0 * k1).sqrt());
     if !(k0 * k1 > 0.0 && w2 > 0.0 && w2.is_finite()) {
-        return Err(Error::G2Hermite(G2HermiteDefect::Shape { end: 0, value: k0 }));
+        return Err(Error::G2Hermite(G2HermiteDefect::Shape {
+            end: 0,
+            value: k0,
+        }));
     }
     let wm = w2.sqrt() * m;
     let c1 = (j0.plane + 2.0 * wm) / 3.0;
@@ -261,7 +284,10 @@ fn solve_weights(j0: &Jet, j1: &Jet, b1: DVec4, b2: DVec4) -> Result<DualBezier,
     let (l1, l2) = ((a * a * b).cbrt(), (b * b * a).cbrt());
     let control = vec![j0.plane, l1 * b1, l2 * b2, j1.plane];
     if control.iter().any(|v| !v.is_finite()) {
-        return Err(Error::G2Hermite(G2HermiteDefect::Shape { end: 0, value: k0 }));
+        return Err(Error::G2Hermite(G2HermiteDefect::Shape {
+            end: 0,
+            value: k0,
+        }));
     }
     DualBezier::new(control)
 }

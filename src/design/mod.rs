@@ -12,10 +12,12 @@ mod class3;
 mod connect;
 mod direct;
 mod envelope;
+mod envelope_jet;
 mod free;
 mod hermite;
 mod hermite_g2;
 mod join;
+mod planarity;
 mod reduce;
 mod section_blossom;
 mod trim;
@@ -27,9 +29,11 @@ pub use class3::{
 pub use connect::{CONNECT_MAX_PATCHES, ConnectOptions, Connection, Smoothness, connect};
 pub use direct::{HermiteEnd, direct_patch};
 pub use envelope::{Envelope, EnvelopeFrame, TraceEnd, TraceOptions};
+pub use envelope_jet::EnvelopeJet;
 pub use free::{cylinder, developable_from_traces, plane_from_traces, tangent_developable};
 pub use hermite::hermite_g1;
 pub use hermite_g2::{hermite_g2, hermite_g2_cubic};
+pub use planarity::plane_of;
 pub use reduce::{
     BASE_POINT_REMOVAL_TOLERANCE, BaseParameter, BasePointRemoval, ReducedPatch,
     to_tensor_product_reduced, to_tensor_product_reduced_with,

@@ -32,12 +32,17 @@ fn sampled_errors(c: &Connection, c0: &BSplineCurve, c1: &BSplineCurve) -> [f64;
             let t = a + (b - a) * k as f64 / 400.0;
             let x = c.surface.point(t, j as f64).unwrap();
             let i = (0..fine.len())
-                .min_by(|&p, &q| (fine[p].1 - x).length().total_cmp(&(fine[q].1 - x).length()))
+                .min_by(|&p, &q| {
+                    (fine[p].1 - x)
+                        .length()
+                        .total_cmp(&(fine[q].1 - x).length())
+                })
                 .unwrap();
             let (mut lo, mut hi) = (fine[i.saturating_sub(1)].0, fine[(i + 1).min(2000)].0);
             for _ in 0..100 {
                 let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-                if (curve.point(m1).unwrap() - x).length() < (curve.point(m2).unwrap() - x).length() {
+                if (curve.point(m1).unwrap() - x).length() < (curve.point(m2).unwrap() - x).length()
+                {
                     hi = m2;
                 } else {
                     lo = m1;
@@ -55,7 +60,7 @@ fn on_cone(c: &Connection, apex: DVec3, slope: f64) -> f64 {
     for k in 0..=64 {
         for u in [0.0, 0.3, 0.7, 1.0] {
             let p = c.surface.point(a + (b - a) * k as f64 / 64.0, u).unwrap() - apex;
-            worst = worst.max((p.x.hypot(p.y) - slope * p.z).abs());
+            worst = worst.max((p.x.hypot(p.y) - slope * p.z.abs()).abs());
         }
     }
     worst
@@ -71,7 +76,11 @@ fn coaxial_circles_give_the_cone_exactly() {
             let z = -r0 * h / (r1 - r0);
             let slope = (r1 - r0).abs() / h;
             assert!(on_cone(&c, DVec3::new(0.0, 0.0, z), slope) < 1e-14 * r0.max(r1) * 4.0);
-            assert!(c.closed && c.patches() <= 4 && c.cusps.is_empty(), "{:?}", c.breakpoints);
+            assert!(
+                c.closed && c.patches() <= 4 && c.cusps.is_empty(),
+                "{:?}",
+                c.breakpoints
+            );
             assert!(c.max_angle_error < 1e-13);
         }
     }
@@ -115,14 +124,27 @@ fn the_class_3_tangent_surface_is_exact_with_one_g2_patch() {
     o.start = Some((0.0, 0.0));
     let c = connect(&c0, &c1, &o).unwrap();
     assert_eq!(c.breakpoints, vec![-1.0, 1.0]);
-    assert!(c.max_boundary_error[0].max(c.max_boundary_error[1]) < 1e-14, "{:?}", c.max_boundary_error);
+    assert!(
+        c.max_boundary_error[0].max(c.max_boundary_error[1]) < 1e-14,
+        "{:?}",
+        c.max_boundary_error
+    );
     assert!(c.max_angle_error < 1e-13);
-    // Each generator is a tangent of the twisted cubic: it meets c(t).
+    // Each generator is a tangent of the twisted cubic: the one at the
+    // parameter s of its point P = X₂(s) (P.x = (2s + 2)/3) meets c(s).
     for k in 0..=10 {
         let t = -1.0 + 0.2 * k as f64;
-        let (p, q) = (c.surface.point(t, 0.0).unwrap(), c.surface.point(t, 1.0).unwrap());
+        let (p, q) = (
+            c.surface.point(t, 0.0).unwrap(),
+            c.surface.point(t, 1.0).unwrap(),
+        );
+        let s = (3.0 * p.x - 2.0) / 2.0;
+        assert!(
+            (p - DVec3::new((2.0 * s + 2.0) / 3.0, (s * s + 4.0 * s) / 3.0, 2.0 * s * s)).length()
+                < 1e-14
+        );
         let d = (q - p).normalize();
-        let foot = DVec3::new(t, t * t, t * t * t) - p;
+        let foot = DVec3::new(s, s * s, s * s * s) - p;
         assert!(foot.cross(d).length() < 1e-13, "{t}");
     }
 }
@@ -139,7 +161,11 @@ fn circle_to_ellipse_meets_the_tolerance() {
         assert!(c.max_boundary_error[0].max(c.max_boundary_error[1]) <= 1e-6);
         let sampled = sampled_errors(&c, &c0, &c1);
         for j in 0..2 {
-            assert!(sampled[j] <= c.max_boundary_error[j] * (1.0 + 1e-3) + 1e-15, "{sampled:?} {:?}", c.max_boundary_error);
+            assert!(
+                sampled[j] <= c.max_boundary_error[j] * (1.0 + 1e-3) + 1e-15,
+                "{sampled:?} {:?}",
+                c.max_boundary_error
+            );
         }
         assert!(c.surface.is_developable(1e-9).unwrap());
         for cusp in &c.cusps {
@@ -158,11 +184,19 @@ fn uniform_g1_errors_fall_with_the_patch_count() {
     };
     let (e8, e64) = (run(8), run(64));
     // Order ≥ 3 for the distance: 8³ = 512.
-    assert!(e64.max_boundary_error[1] * 512.0 < e8.max_boundary_error[1], "{:?} {:?}", e8.max_boundary_error, e64.max_boundary_error);
+    assert!(
+        e64.max_boundary_error[1] * 512.0 < e8.max_boundary_error[1],
+        "{:?} {:?}",
+        e8.max_boundary_error,
+        e64.max_boundary_error
+    );
     // Two patches: parallel end tangents, no (2, 1) patch.
     let mut o = ConnectOptions::new(Smoothness::G1, 1.0);
     o.patches = Some(2);
-    assert!(matches!(connect(&c0, &c1, &o), Err(Error::HermiteInterval { .. })));
+    assert!(matches!(
+        connect(&c0, &c1, &o),
+        Err(Error::HermiteInterval { .. })
+    ));
 }
 
 #[test]
@@ -173,7 +207,10 @@ fn non_parallel_planes_connect() {
     for continuity in BOTH {
         let c = connect(&c0, &c1, &ConnectOptions::new(continuity, 1e-6)).unwrap();
         let sampled = sampled_errors(&c, &c0, &c1);
-        assert!(sampled[0].max(sampled[1]) <= 1e-6 * (1.0 + 1e-3), "{sampled:?}");
+        assert!(
+            sampled[0].max(sampled[1]) <= 1e-6 * (1.0 + 1e-3),
+            "{sampled:?}"
+        );
         assert!(c.surface.is_developable(1e-9).unwrap());
     }
 }
@@ -187,21 +224,39 @@ fn bad_input_is_named() {
     // Open arcs whose end tangents do not meet: half of each circle, the
     // second one rotated.
     let half = |r: f64, z: f64, rot: f64| {
-        let e = ellipse(r, r, DVec3::new(0.0, 0.0, z), DVec3::new(rot.cos(), rot.sin(), 0.0),
-            DVec3::new(-rot.sin(), rot.cos(), 0.0));
+        let e = ellipse(
+            r,
+            r,
+            DVec3::new(0.0, 0.0, z),
+            DVec3::new(rot.cos(), rot.sin(), 0.0),
+            DVec3::new(-rot.sin(), rot.cos(), 0.0),
+        );
         e.segment(0.0, 2.0).unwrap()
     };
     let mut o = ConnectOptions::new(Smoothness::G1, 1e-6);
     o.start = Some((1.0, 0.8));
     let e = connect(&half(1.0, 0.0, 0.0), &half(2.0, 1.0, 0.4), &o).unwrap_err();
-    assert!(matches!(e, Error::Connect(ConnectDefect::IncompatibleEnd { .. })), "{e}");
+    assert!(
+        matches!(e, Error::Connect(ConnectDefect::IncompatibleEnd { .. })),
+        "{e}"
+    );
     // A tolerance that cannot be met with two patches.
     let mut o = ConnectOptions::new(Smoothness::G2, 1e-12);
     o.max_patches = 6;
     let e = connect(&c0, &horizontal(1.5, 0.8, 1.0), &o).unwrap_err();
-    assert!(matches!(e, Error::Connect(ConnectDefect::ToleranceNotMet { .. })), "{e}");
+    assert!(
+        matches!(e, Error::Connect(ConnectDefect::ToleranceNotMet { .. })),
+        "{e}"
+    );
     for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-        assert!(connect(&c0, &horizontal(1.5, 0.8, 1.0), &ConnectOptions::new(Smoothness::G1, bad)).is_err());
+        assert!(
+            connect(
+                &c0,
+                &horizontal(1.5, 0.8, 1.0),
+                &ConnectOptions::new(Smoothness::G1, bad)
+            )
+            .is_err()
+        );
     }
 }
 
