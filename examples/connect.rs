@@ -79,7 +79,11 @@ struct CapOutput {
 
 fn curve(c: &CurveInput, which: usize) -> Result<BSplineCurve, String> {
     let e = |e: Error| format!("curve {which}: {e}");
-    let control: Vec<DVec4> = c.control_points.iter().map(|p| DVec4::from_array(*p)).collect();
+    let control: Vec<DVec4> = c
+        .control_points
+        .iter()
+        .map(|p| DVec4::from_array(*p))
+        .collect();
     let knots = match &c.knots {
         None => {
             if control.len().checked_sub(1) != Some(c.degree) {

@@ -253,7 +253,7 @@ pub fn connect(
         None => refine(&ctx, initial_breakpoints(c0, &cusps, ts, te), options)?,
     };
     let mut breakpoints: Vec<f64> = spans.iter().map(|s| s.a).collect();
-    breakpoints.push(te);
+    breakpoints.push(spans.last().map_or(te, |s| s.b));
     let patches: Vec<RationalSurface> = spans.iter().map(|s| s.patch.clone()).collect();
     let surface = join_patches(&patches, &breakpoints)?;
     let fold = |f: fn(&Span) -> f64| spans.iter().map(f).fold(0.0, f64::max);

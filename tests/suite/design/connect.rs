@@ -107,7 +107,7 @@ fn translated_ellipses_give_the_cylinder_exactly() {
     }
 }
 
-/// The parabola X_s(t) = ((2t + s)/3, (t² + 2st)/3, s·t²) in the osculating
+/// The parabola `X_s(t)` = ((2t + s)/3, (t² + 2st)/3, s·t²) in the osculating
 /// plane at s of the twisted cubic (t, t², t³), over t ∈ [a, b].
 fn parabola(s: f64, a: f64, b: f64) -> BSplineCurve {
     // Bézier points of the quadratic on [a, b] from its blossom.
