@@ -250,7 +250,12 @@ pub fn connect(
             }
             spans
         }
-        None => refine(&ctx, initial_breakpoints(c0, &cusps, ts, te), options)?,
+        None => refine(
+            &ctx,
+            initial_breakpoints(c0, &cusps, ts, te),
+            &cusps,
+            options,
+        )?,
     };
     let mut breakpoints: Vec<f64> = spans.iter().map(|s| s.a).collect();
     breakpoints.push(spans.last().map_or(te, |s| s.b));
@@ -359,52 +364,110 @@ fn initial_breakpoints(c0: &BSplineCurve, cusps: &[f64], ts: f64, te: f64) -> Ve
     out
 }
 
-/// Adaptive bisection of the spans until every one meets the tolerances.
-fn refine(ctx: &Context<'_>, initial: Vec<f64>, o: &ConnectOptions) -> Result<Vec<Span>, Error> {
-    // Work list of intervals in order; a finished span is kept.
+/// Order of convergence assumed for a span that ends at a cusp of the line
+/// of regression (measured: ≈ 2 for G², 4 for G¹ on the headline case).
+fn cusp_order(c: Smoothness) -> f64 {
+    match c {
+        Smoothness::G1 => 4.0,
+        Smoothness::G2 => 2.0,
+    }
+}
+
+/// Order assumed away from cusps (measured: 4 for G¹, 6 for G²; taken a
+/// little lower so that a split rarely falls short).
+fn smooth_order(c: Smoothness) -> f64 {
+    match c {
+        Smoothness::G1 => 4.0,
+        Smoothness::G2 => 6.0,
+    }
+}
+
+/// Adaptive refinement until every span meets the tolerances. A span over
+/// tolerance with error e is split by an error model e ∝ hᵖ aiming at 0.7
+/// of the tolerance: at a cusp end (p from [`cusp_order`]) the child next
+/// to the cusp gets the predicted length, elsewhere the span is cut into
+/// k = ⌈(e/0.7·tol)^{1/p}⌉ equal parts (p from [`smooth_order`], 2 ≤ k ≤ 8).
+/// A span without a patch is bisected. Spans are screened first by the
+/// row → curve distances alone (stopping at the first sample over the
+/// tolerance); only candidates get the full measurement.
+fn refine(
+    ctx: &Context<'_>,
+    initial: Vec<f64>,
+    cusps: &[f64],
+    o: &ConnectOptions,
+) -> Result<Vec<Span>, Error> {
     let mut pending: Vec<(f64, f64)> = initial.windows(2).rev().map(|w| (w[0], w[1])).collect();
     let mut done: Vec<Span> = Vec::new();
     let (ts, te) = (initial[0], initial[initial.len() - 1]);
-    let min_span = 1e-9 * (te - ts);
-    let mut worst = ([0.0f64; 2], 0.0f64);
+    let eps = 1e-9 * (te - ts);
+    let at_cusp = |t: f64| cusps.iter().any(|&c| (c - t).abs() <= eps);
     while let Some((a, b)) = pending.pop() {
         let count = done.len() + pending.len() + 1;
-        let split = |pending: &mut Vec<(f64, f64)>| {
-            let m = 0.5 * (a + b);
-            pending.push((m, b));
-            pending.push((a, m));
-        };
-        match ctx.span(a, b) {
-            Ok(s)
-                if s.distance[0].max(s.distance[1]) <= o.tolerance
-                    && s.angle <= o.angle_tolerance =>
-            {
-                done.push(s);
-            }
-            result => {
-                if let Ok(s) = &result {
-                    worst = (
-                        [worst.0[0].max(s.distance[0]), worst.0[1].max(s.distance[1])],
-                        worst.1.max(s.angle),
-                    );
-                }
-                if count + 1 > o.max_patches || b - a < 2.0 * min_span {
-                    let (distance, angle) = match result {
-                        Ok(s) => (s.distance[0].max(s.distance[1]), s.angle),
-                        Err(_) => (f64::INFINITY, f64::INFINITY),
+        let patch = ctx.patch(a, b);
+        let (error, span) = match &patch {
+            Ok(p) => {
+                let screened = ctx.screen(p, a, b, o.tolerance)?;
+                if screened <= o.tolerance {
+                    let s = ctx.span_of(p.clone(), a, b)?;
+                    let e = s.distance[0].max(s.distance[1]);
+                    let ok = e <= o.tolerance && s.angle <= o.angle_tolerance;
+                    let ratio = if s.angle > o.angle_tolerance {
+                        (s.angle / o.angle_tolerance).max(e / o.tolerance)
+                    } else {
+                        e / o.tolerance
                     };
-                    return Err(Error::Connect(ConnectDefect::ToleranceNotMet {
-                        patches: count,
-                        theta: a,
-                        distance,
-                        angle,
-                    }));
+                    (ratio, if ok { Some(s) } else { None })
+                } else {
+                    (screened / o.tolerance, None)
                 }
-                split(&mut pending);
             }
+            Err(_) => (f64::INFINITY, None),
+        };
+        if let Some(s) = span {
+            done.push(s);
+            continue;
+        }
+        // Where to cut.
+        let cuts: Vec<f64> = if !error.is_finite() {
+            vec![0.5]
+        } else if at_cusp(a) || at_cusp(b) {
+            let f = (0.7 / error)
+                .powf(1.0 / cusp_order(ctx.continuity))
+                .clamp(0.1, 0.5);
+            match (at_cusp(a), at_cusp(b)) {
+                (true, true) => vec![f, 1.0 - f],
+                (true, false) => vec![f],
+                _ => vec![1.0 - f],
+            }
+        } else {
+            let k = (error / 0.7)
+                .powf(1.0 / smooth_order(ctx.continuity))
+                .ceil()
+                .clamp(2.0, 8.0);
+            (1..k as usize).map(|i| i as f64 / k).collect()
+        };
+        if count + cuts.len() > o.max_patches || b - a < 4.0 * eps {
+            let (distance, angle) = match patch {
+                Ok(p) => {
+                    let s = ctx.span_of(p, a, b)?;
+                    (s.distance[0].max(s.distance[1]), s.angle)
+                }
+                Err(_) => (f64::INFINITY, f64::INFINITY),
+            };
+            return Err(Error::Connect(ConnectDefect::ToleranceNotMet {
+                patches: count,
+                theta: a,
+                distance,
+                angle,
+            }));
+        }
+        let mut points = vec![a];
+        points.extend(cuts.iter().map(|f| a + f * (b - a)));
+        points.push(b);
+        for w in points.windows(2).rev() {
+            pending.push((w[0], w[1]));
         }
     }
-    let _ = worst;
     Ok(done)
 }
 
@@ -424,6 +487,11 @@ impl Context<'_> {
     /// The patch over [a, b] and its measured errors.
     fn span(&self, a: f64, b: f64) -> Result<Span, Error> {
         let patch = self.patch(a, b)?;
+        self.span_of(patch, a, b)
+    }
+
+    /// A patch over [a, b] with its measured errors.
+    fn span_of(&self, patch: RationalSurface, a: f64, b: f64) -> Result<Span, Error> {
         let (distance, angle) = self.measure(&patch, a, b)?;
         Ok(Span {
             a,
@@ -452,6 +520,47 @@ impl Context<'_> {
         }
     }
 
+    /// φ at the span's ends, unwrapped next to each other for a closed C₁
+    /// (a span may cross C₁'s seam).
+    fn phi_range(&self, a: f64, b: f64) -> Result<(f64, f64), Error> {
+        let (pa, mut pb) = (self.env.at(a)?.phi, self.env.at(b)?.phi);
+        if self.closed1 {
+            let (s, e) = self.c1.domain();
+            let period = e - s;
+            pb = pa + (pb - pa + 0.5 * period).rem_euclid(period) - 0.5 * period;
+        }
+        Ok((pa, pb))
+    }
+
+    /// The largest row → curve distance over `SCREEN` samples, stopping at
+    /// the first one above `limit` (a cheap test before [`Context::measure`]).
+    fn screen(&self, patch: &RationalSurface, a: f64, b: f64, limit: f64) -> Result<f64, Error> {
+        const SCREEN: usize = 8;
+        let rows = [patch.column_curve(0)?, patch.column_curve(1)?];
+        let (pa, pb) = self.phi_range(a, b)?;
+        let mut worst = 0.0f64;
+        // Middle first: the error of a Hermite span peaks inside.
+        for k in [4, 2, 6, 1, 3, 5, 7] {
+            let s = k as f64 / SCREEN as f64;
+            let x0 = rows[0].point(s)?;
+            let (_, d0) = foot(self.c0, x0, a + s * (b - a), a.min(b), a.max(b), false)?;
+            let x1 = rows[1].point(s)?;
+            let (_, d1) = foot(
+                self.c1,
+                x1,
+                pa + s * (pb - pa),
+                pa.min(pb),
+                pa.max(pb),
+                self.closed1,
+            )?;
+            worst = worst.max(d0).max(d1);
+            if worst > limit {
+                break;
+            }
+        }
+        Ok(worst)
+    }
+
     /// The largest boundary distances (both ways) and tangent-plane angle
     /// over the patch's samples.
     fn measure(&self, patch: &RationalSurface, a: f64, b: f64) -> Result<([f64; 2], f64), Error> {
@@ -459,16 +568,11 @@ impl Context<'_> {
         let n = self.samples;
         let mut dist = [vec![0.0; n + 1], vec![0.0; n + 1]];
         let mut ang = vec![0.0; n + 1];
-        let (pa, mut pb) = (self.env.at(a)?.phi, self.env.at(b)?.phi);
-        if self.closed1 {
-            // The span may cross C₁'s seam: unwrap φ at b next to φ at a.
-            let (s, e) = self.c1.domain();
-            let period = e - s;
-            pb = pa + (pb - pa + 0.5 * period).rem_euclid(period) - 0.5 * period;
-        }
+        let (pa, pb) = self.phi_range(a, b)?;
+        let range = (a, b, pa, pb);
         for k in 1..n {
             let s = k as f64 / n as f64;
-            let (d, g) = self.sample(&rows, s, a, b, pa, pb)?;
+            let (d, g) = self.sample(&rows, s, range)?;
             dist[0][k] = d[0];
             dist[1][k] = d[1];
             ang[k] = g;
@@ -476,34 +580,39 @@ impl Context<'_> {
         // A parabolic step at each largest sample.
         let mut out = [0.0; 2];
         for (j, d) in dist.iter().enumerate() {
-            out[j] = refine_max(d, |s| Ok(self.sample(&rows, s, a, b, pa, pb)?.0[j]))?;
+            out[j] = refine_max(d, |s| Ok(self.sample(&rows, s, range)?.0[j]))?;
         }
-        let angle = refine_max(&ang, |s| Ok(self.sample(&rows, s, a, b, pa, pb)?.1))?;
+        let angle = refine_max(&ang, |s| Ok(self.sample(&rows, s, range)?.1))?;
         Ok((out, angle))
     }
 
     /// Distances at local parameter s of both rows from their curves (the
-    /// larger of row → curve and curve → row) and the tangent-plane angle.
+    /// larger of row → curve, from the row point, and curve → row, from the
+    /// curve point at the proportional parameter) and the tangent-plane
+    /// angle against the exact envelope at the foot point on C₀.
     fn sample(
         &self,
         rows: &[BSplineCurve; 2],
         s: f64,
-        a: f64,
-        b: f64,
-        pa: f64,
-        pb: f64,
+        (a, b, pa, pb): (f64, f64, f64, f64),
     ) -> Result<([f64; 2], f64), Error> {
         let theta = a + s * (b - a);
-        let phi = self.env.at(theta)?.phi;
+        let phi = pa + s * (pb - pa);
         let x0 = rows[0].point(s)?;
         let x1 = rows[1].point(s)?;
         // Row → curve.
         let (th, d0) = foot(self.c0, x0, theta, a.min(b), a.max(b), false)?;
-        let (lo, hi) = (pa.min(pb), pa.max(pb));
-        let (_, d1) = foot(self.c1, x1, phi, lo, hi, self.closed1)?;
+        let (_, d1) = foot(self.c1, x1, phi, pa.min(pb), pa.max(pb), self.closed1)?;
         // Curve → row.
         let (_, e0) = foot(&rows[0], self.c0.point(theta)?, s, 0.0, 1.0, false)?;
-        let (_, e1) = foot(&rows[1], self.c1.point(phi)?, s, 0.0, 1.0, false)?;
+        let (_, e1) = foot(
+            &rows[1],
+            self.c1.point(self.wrap1(phi))?,
+            s,
+            0.0,
+            1.0,
+            false,
+        )?;
         // Tangent plane of the patch along the generator at s.
         let [_, r0, ..] = rows[0].cartesian_derivatives(s)?;
         let [_, r1, ..] = rows[1].cartesian_derivatives(s)?;
@@ -515,6 +624,16 @@ impl Context<'_> {
         let exact = self.env.at(th)?.tangent_plane.homogeneous();
         let angle = angle_between(n, exact.truncate());
         Ok(([d0.max(e0), d1.max(e1)], angle))
+    }
+
+    /// C₁'s parameter wrapped into its domain when C₁ is closed.
+    fn wrap1(&self, phi: f64) -> f64 {
+        let (s, e) = self.c1.domain();
+        if self.closed1 {
+            s + (phi - s).rem_euclid(e - s)
+        } else {
+            phi
+        }
     }
 }
 

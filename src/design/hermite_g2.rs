@@ -5,11 +5,11 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use glam::{DMat3, DVec3, DVec4};
+use glam::DVec4;
 
 use crate::design::join::{checked_parameters, join_patches};
 use crate::error::G2HermiteDefect;
-use crate::projective::{DEPENDENCE_TOLERANCE, INCIDENCE_TOLERANCE, rescaled, wedge_vectors};
+use crate::projective::{DEPENDENCE_TOLERANCE, rescaled, wedge_vectors};
 use crate::{Counted, DualBezier, Error, Plane, RationalCurve, RationalSurface, ToTensorProduct};
 
 /// The second-order jet (U, U′, U″) at t = 0 of a dual Bézier curve of
@@ -56,6 +56,12 @@ fn rescale_factor(v: &[DVec4]) -> f64 {
     if m > 0.0 && m.is_finite() { m } else { 1.0 }
 }
 
+/// The scale-free incidence |(b·x)a − (a·x)b| (a, b orthonormal, x unit)
+/// at or below which a point counts as lying on the line: only exact
+/// degeneracy (near a cusp of the line of regression the other end's point
+/// is legitimately within O(h³) of the generator, so no larger threshold).
+const PENCIL_TOLERANCE: f64 = 1e-15;
+
 /// The plane of the pencil spanned by `a` and `b` (a line) through the
 /// point `x`, normalized; `None` when x lies on the line.
 fn pencil_plane_through(a: DVec4, b: DVec4, x: DVec4) -> Option<DVec4> {
@@ -63,32 +69,7 @@ fn pencil_plane_through(a: DVec4, b: DVec4, x: DVec4) -> Option<DVec4> {
     let b = b / b.length();
     let p = b.dot(x) * a - a.dot(x) * b;
     let incidence = p.length();
-    (incidence > INCIDENCE_TOLERANCE).then(|| p / incidence)
-}
-
-/// Coordinates of `v` in the basis (e₀, e₁, e₂) of a 3-space of ℝ⁴ (least
-/// squares; the basis is normalized and checked independent by the caller).
-fn coordinates(basis: [DVec4; 3], v: DVec4) -> Option<DVec3> {
-    let g = DMat3::from_cols_array_2d(&[
-        [
-            basis[0].dot(basis[0]),
-            basis[1].dot(basis[0]),
-            basis[2].dot(basis[0]),
-        ],
-        [
-            basis[0].dot(basis[1]),
-            basis[1].dot(basis[1]),
-            basis[2].dot(basis[1]),
-        ],
-        [
-            basis[0].dot(basis[2]),
-            basis[1].dot(basis[2]),
-            basis[2].dot(basis[2]),
-        ],
-    ]);
-    let rhs = DVec3::new(basis[0].dot(v), basis[1].dot(v), basis[2].dot(v));
-    let x = g.inverse() * rhs;
-    x.is_finite().then_some(x)
+    (incidence > PENCIL_TOLERANCE).then(|| p / incidence)
 }
 
 /// The class-3 dual cubic with second-order contact with the osculating
@@ -124,16 +105,27 @@ fn coordinates(basis: [DVec4; 3], v: DVec4) -> Option<DVec3> {
 /// likewise from Γ₁),
 /// a unique real solution. This is the counting of a rational cubic in
 /// P³: 14 degrees of freedom, 7 conditions of second-order contact at each
-/// end.
+/// end. The coordinates b and c are read with dual points (Y in τ off g,
+/// X on g: U′·Y = b·(B₁·Y), U″·X = c·(B₂·X)) rather than by solving in the
+/// basis (τ, B₁, B₂), which becomes nearly dependent (volume ∝ h³) on a
+/// short span: measured on the circle–ellipse connection, this took the
+/// error of a span of 1/400 of the curve from 1e-8 to 8e-15.
+///
+/// **Conical data.** When R₀ = R₁ (sine of the angle between their unit
+/// vectors ≤ 1e-9) the generators meet at R and B₁ = g₀ ∨ R₁ is undefined:
+/// then B₁, B₂ are taken from the dual conic (τ₀, w·M, τ₁) elevated to
+/// degree 3 (M the common plane of both generators, w matching the shape
+/// invariants), and λ₁, λ₂ are re-matched as above — data from one quadratic
+/// cone or cylinder give that cone exactly.
 ///
 /// Errors ([`Error::G2Hermite`]): a cone of degree < 2, a cone whose
 /// start jet spans no point of regression (τ, τ′, τ″ through one line:
 /// scale-free dependence ≤ [`DEPENDENCE_TOLERANCE`]), an end's point of
-/// regression on the other end's generator (incidence ≤
-/// [`INCIDENCE_TOLERANCE`]: the inner plane is undefined, e.g. the two
-/// generators meet at the points of regression of a cone), dependent
-/// planes τ, B₁, B₂ at an end, and a vanishing or non-finite shape
-/// invariant.
+/// regression exactly on the other end's generator for non-conical data
+/// (scale-free incidence ≤ 1e-15: only exact degeneracy, since near a cusp
+/// of the line of regression the offset is legitimately O(h³)), dependent
+/// planes at an end (|B₁·Y|, |B₂·X| ≤ 1e-24), a vanishing or non-finite
+/// shape invariant, and invariants of opposite signs for conical data.
 ///
 /// ```
 /// use developable::prelude::*;
@@ -176,21 +168,24 @@ pub fn hermite_g2_cubic(start: &DualBezier, end: &DualBezier) -> Result<DualBezi
     solve_weights(&j0, &j1, b1, b2)
 }
 
-/// Scale-free incidence below which an end's point of regression counts as
-/// lying on the other end's generator: the data are those of a cone (or a
-/// cylinder), whose generators all meet at R.
-pub(crate) const CONE_TOLERANCE: f64 = 1e-7;
+/// The sine of the angle between the unit vectors of the two points of
+/// regression below which they count as one point: the data are those of a
+/// cone (or a cylinder), whose generators all meet at R.
+pub(crate) const CONE_TOLERANCE: f64 = 1e-9;
 
-/// For conical data (R₁ on g₀ and R₀ on g₁ within [`CONE_TOLERANCE`]): the
+/// For conical data (R₀ = R₁ within [`CONE_TOLERANCE`]): the
 /// plane M = g₀ ∨ g₁ through both generators, normalized.
 fn conical(j0: &Jet, j1: &Jet) -> Option<DVec4> {
-    let near = |j: &Jet, r: DVec4| {
-        let (a, b) = orthonormal_pencil(j.planes[0], j.planes[1]);
-        (b.dot(r) * a - a.dot(r) * b).length() <= CONE_TOLERANCE
-    };
-    if !(near(j0, j1.regression) && near(j1, j0.regression)) {
+    let (r0, r1) = (j0.regression, j1.regression);
+    if (r0 - r0.dot(r1) * r1).length() > CONE_TOLERANCE {
         return None;
     }
+    common_plane(j0, j1)
+}
+
+/// The plane M of pencil(g₀) closest to pencil(g₁) (their common plane
+/// when the generators meet).
+fn common_plane(j0: &Jet, j1: &Jet) -> Option<DVec4> {
     // M: the plane of the pencil g₀ through a point of g₁ off g₀ — the
     // common plane of pencil(g₀) and pencil(g₁) (least squares over both).
     let (a0, b0) = orthonormal_pencil(j0.planes[0], j0.planes[1]);
@@ -294,25 +289,31 @@ fn solve_weights(j0: &Jet, j1: &Jet, b1: DVec4, b2: DVec4) -> Result<DualBezier,
 
 /// The shape invariant K = a·c/b² of a jet in the basis (τ, b₁, b₂).
 fn shape(j: &Jet, b1: DVec4, b2: DVec4, end: usize) -> Result<f64, Error> {
-    let tau = j.planes[0];
-    let scale = tau.length();
-    let basis = [tau / scale, b1, b2];
-    let volume = wedge_vectors(basis[0], basis[1], basis[2]).length();
-    if !(volume > DEPENDENCE_TOLERANCE) {
+    let [u, d1, d2] = j.planes;
+    let tau = u / u.length();
+    // Dual points: Y ⊥ τ (in the plane τ, off g), X ⊥ τ, U′ (on g): then
+    // U′·Y = b·(B₁·Y) and U″·X = c·(B₂·X), without solving in the nearly
+    // dependent basis (τ, B₁, B₂) of a short span.
+    let y = d1 - d1.dot(tau) * tau;
+    let y = y / y.length();
+    let x = {
+        let r = d2 - d2.dot(tau) * tau - d2.dot(y) * y;
+        r / r.length()
+    };
+    let (by, bx) = (b1.dot(y), b2.dot(x));
+    let volume = by.abs().min(bx.abs());
+    if !(volume > DEPENDENCE_TOLERANCE * DEPENDENCE_TOLERANCE) {
         return Err(Error::G2Hermite(G2HermiteDefect::DependentPlanes {
             end,
             volume,
         }));
     }
-    let bad = |value| Error::G2Hermite(G2HermiteDefect::Shape { end, value });
-    let x1 = coordinates(basis, j.planes[1]).ok_or(bad(f64::NAN))?;
-    let x2 = coordinates(basis, j.planes[2]).ok_or(bad(f64::NAN))?;
-    // a = ‖U‖ (U = ‖U‖·τ̂), b = x1.y, c = x2.z.
-    let k = x2.z * scale / (x1.y * x1.y);
-    // |c| against the rounding of the coordinates (relative to ‖U″‖).
-    let floor = DEPENDENCE_TOLERANCE * j.planes[2].length() * scale / (x1.y * x1.y);
-    if !k.is_finite() || !(k.abs() > floor.abs()) {
-        return Err(bad(k));
+    let b = d1.dot(y) / by;
+    let c = d2.dot(x) / bx;
+    // a = ‖U‖ in the unit basis (U = ‖U‖·τ̂).
+    let k = u.length() * c / (b * b);
+    if !k.is_finite() || k == 0.0 {
+        return Err(Error::G2Hermite(G2HermiteDefect::Shape { end, value: k }));
     }
     Ok(k)
 }

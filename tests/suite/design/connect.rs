@@ -38,17 +38,29 @@ fn sampled_errors(c: &Connection, c0: &BSplineCurve, c1: &BSplineCurve) -> [f64;
                         .total_cmp(&(fine[q].1 - x).length())
                 })
                 .unwrap();
-            let (mut lo, mut hi) = (fine[i.saturating_sub(1)].0, fine[(i + 1).min(2000)].0);
-            for _ in 0..100 {
-                let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-                if (curve.point(m1).unwrap() - x).length() < (curve.point(m2).unwrap() - x).length()
-                {
-                    hi = m2;
-                } else {
-                    lo = m1;
-                }
+            // The nearest vertex's neighbourhood; at a closed curve's seam
+            // also the other end of the parameter range.
+            let mut brackets = vec![(i.saturating_sub(1), (i + 1).min(2000))];
+            if i == 0 || i == 2000 {
+                brackets.push((1999, 2000));
+                brackets.push((0, 1));
             }
-            out[j] = out[j].max((curve.point(0.5 * (lo + hi)).unwrap() - x).length());
+            let mut best = f64::INFINITY;
+            for (p, q) in brackets {
+                let (mut lo, mut hi) = (fine[p].0, fine[q].0);
+                for _ in 0..100 {
+                    let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+                    if (curve.point(m1).unwrap() - x).length()
+                        < (curve.point(m2).unwrap() - x).length()
+                    {
+                        hi = m2;
+                    } else {
+                        lo = m1;
+                    }
+                }
+                best = best.min((curve.point(0.5 * (lo + hi)).unwrap() - x).length());
+            }
+            out[j] = out[j].max(best);
         }
     }
     out
@@ -124,8 +136,10 @@ fn the_class_3_tangent_surface_is_exact_with_one_g2_patch() {
     o.start = Some((0.0, 0.0));
     let c = connect(&c0, &c1, &o).unwrap();
     assert_eq!(c.breakpoints, vec![-1.0, 1.0]);
+    // 1e-14 of the parabolas' size (≈ 3, z = s·t²): about 16 roundings,
+    // from the shape invariant's dual-point formula (measured 1.1e-14).
     assert!(
-        c.max_boundary_error[0].max(c.max_boundary_error[1]) < 1e-14,
+        c.max_boundary_error[0].max(c.max_boundary_error[1]) < 3e-14,
         "{:?}",
         c.max_boundary_error
     );
