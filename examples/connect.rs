@@ -7,15 +7,17 @@
 //! cargo run --release --features serde --example connect < in.json > out.json
 //! ```
 //!
-//! On bad input (malformed JSON, a curve that is not planar, curves in one
-//! plane, ends that do not correspond, a tolerance that cannot be met
-//! within `max_patches`) it writes one line to standard error, nothing to
+//! With `"end_caps": true`, open curves whose ends do not correspond get
+//! conical end caps (listed in `caps`). On bad input (malformed JSON, a
+//! curve that is not planar, curves in one plane, ends that do not
+//! correspond without caps, a tolerance that cannot be met within
+//! `max_patches`) it writes one line to standard error, nothing to
 //! standard output, and exits with status 1.
 
 use std::io::{Read, Write};
 
 use developable::prelude::*;
-use developable::{ConnectOptions, Smoothness, connect};
+use developable::{ConnectOptions, CurveEnd, Smoothness, connect, plane_of};
 use glam::DVec4;
 use serde::{Deserialize, Serialize};
 
@@ -116,11 +118,23 @@ fn run(text: &str) -> Result<String, String> {
         options.max_patches = n;
     }
     options.patches = input.patches;
-    if input.end_caps {
-        // Caps are not built yet: compatible ends need none, and
-        // incompatible ends are reported by `connect` as an error.
+    options.end_caps = input.end_caps;
+    // Name the curve that is not planar.
+    for (i, c) in [&c0, &c1].into_iter().enumerate() {
+        plane_of(c, input.tolerance).map_err(|e| format!("curve {i}: {e}"))?;
     }
     let c = connect(&c0, &c1, &options).map_err(|e| e.to_string())?;
+    let caps = c
+        .caps
+        .iter()
+        .map(|cap| CapOutput {
+            at: match cap.at {
+                CurveEnd::Start => "start",
+                CurveEnd::End => "end",
+            },
+            vertex: cap.vertex.homogeneous().to_array(),
+        })
+        .collect();
     let s = &c.surface;
     let rows = s
         .rows()
@@ -139,7 +153,7 @@ fn run(text: &str) -> Result<String, String> {
         continuity: input.continuity,
         breakpoints: c.breakpoints,
         cusps: c.cusps,
-        caps: Vec::new(),
+        caps,
         max_boundary_error: c.max_boundary_error,
         max_angle_error: c.max_angle_error,
     };

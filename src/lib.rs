@@ -100,7 +100,9 @@ pub use design::{
     cubic_developable_through_conics, section_blossom, tangent_plane_conic,
     to_tensor_product_reduced, to_tensor_product_reduced_with, trimmed_patch,
 };
-pub use design::{CONNECT_MAX_PATCHES, ConnectOptions, Connection, Smoothness, connect};
+pub use design::{
+    CONNECT_MAX_PATCHES, ConnectOptions, Connection, CurveEnd, EndCap, Smoothness, connect,
+};
 pub use design::{
     Envelope, EnvelopeFrame, EnvelopeJet, HermiteEnd, TraceEnd, TraceOptions, direct_patch,
     plane_of,

@@ -6,13 +6,14 @@
 
 use glam::DVec3;
 
+use crate::design::cap::{CapSource, CurveEnd, EndCap};
 use crate::design::hermite_g2::conic_weight;
 use crate::design::join::join_patches;
 use crate::error::ConnectDefect;
 use crate::{
-    Argument, BSplineCurve, CurveForm, DualBezier, Envelope, Error, HermiteEnd, Plane, PointCurve,
-    RationalCurve, RationalSurface, ToTensorProduct, TraceOptions, direct_patch, hermite_g2_cubic,
-    is_closed, plane_of,
+    Argument, BSplineCurve, CurveForm, DualBezier, Envelope, Error, HermiteEnd, Plane, Point,
+    PointCurve, RationalCurve, RationalSurface, ToTensorProduct, TraceOptions, direct_patch,
+    hermite_g2_cubic, is_closed, plane_of,
 };
 
 /// The geometric continuity of a [`connect`] result at its breakpoints.
@@ -64,12 +65,16 @@ pub struct ConnectOptions {
     /// Error samples per patch and boundary (at least 4; the largest is
     /// refined by a parabolic step).
     pub samples: usize,
+    /// Open curves whose ends do not correspond: `true` appends conical
+    /// end caps ([`EndCap`]), `false` reports
+    /// [`ConnectDefect::IncompatibleEnd`].
+    pub end_caps: bool,
 }
 
 impl ConnectOptions {
     /// The options with this continuity and distance tolerance: no angle
-    /// criterion, at most 256 patches, adaptive, automatic start, 24
-    /// samples per patch.
+    /// criterion, at most 256 patches, adaptive, automatic start, 12
+    /// samples per patch (refined by golden-section search), no end caps.
     #[must_use]
     pub fn new(continuity: Smoothness, tolerance: f64) -> ConnectOptions {
         ConnectOptions {
@@ -79,7 +84,8 @@ impl ConnectOptions {
             max_patches: 256,
             patches: None,
             start: None,
-            samples: 24,
+            samples: 12,
+            end_caps: false,
         }
     }
 }
@@ -116,6 +122,11 @@ pub struct Connection {
     /// Whether C₀ is closed (then so is the surface: its first and last
     /// generators coincide).
     pub closed: bool,
+    /// The conical end caps, in t order (only with
+    /// [`ConnectOptions::end_caps`]); their spans are part of `surface`
+    /// and of `breakpoints`, outside C₀'s domain when the cap covers the
+    /// rest of C₁.
+    pub caps: Vec<EndCap>,
 }
 
 impl Connection {
@@ -136,12 +147,12 @@ impl Connection {
 }
 
 /// One patch over [a, b] of C₀'s parameter with its measured errors.
-struct Span {
-    a: f64,
-    b: f64,
-    patch: RationalSurface,
-    distance: [f64; 2],
-    angle: f64,
+pub(super) struct Span {
+    pub(super) a: f64,
+    pub(super) b: f64,
+    pub(super) patch: RationalSurface,
+    pub(super) distance: [f64; 2],
+    pub(super) angle: f64,
 }
 
 /// The developable connecting two planar curves C₀ and C₁ (rational
@@ -220,7 +231,7 @@ pub fn connect(
         None => Envelope::trace_convex(c0, c1, trace)?,
     };
     let closed = is_closed(c0);
-    check_ends(&env, c0, c1, closed)?;
+    let gaps = check_ends(&env, c0, c1, closed, options.end_caps)?;
     let cusps = env.cusps()?;
     let (ts, te) = env.theta_range();
     let ctx = Context {
@@ -257,10 +268,45 @@ pub fn connect(
             options,
         )?,
     };
+    let mut spans = spans;
+    let mut caps = Vec::new();
+    for gap in gaps.into_iter().flatten() {
+        let (cap, source) = gap.source(c0, c1, alpha, beta, options);
+        let (lo, hi) = cap.t_range;
+        let mut initial = vec![lo, hi];
+        let (sa, sb) = source.curve.domain();
+        for (k, _) in source.curve.knot_vector().distinct() {
+            if k > sa && k < sb {
+                let t = source.t0 + (k - source.s0) / source.sigma;
+                if t > lo + 1e-9 * (hi - lo) && t < hi - 1e-9 * (hi - lo) {
+                    initial.push(t);
+                }
+            }
+        }
+        initial.sort_by(f64::total_cmp);
+        let mut capped = refine(&source, initial, &[], options)?;
+        spans.append(&mut capped);
+        caps.push(cap);
+    }
+    spans.sort_by(|x, y| x.a.total_cmp(&y.a));
+    // The joined net takes each shared column from the earlier patch: where
+    // the later patch's first column is not exactly the same point (data
+    // conical only to a tolerance), its row moves by about that gap, which
+    // is added to its measured error.
+    for k in 1..spans.len() {
+        for j in 0..2 {
+            let gap = (spans[k - 1].patch.point(1.0, j as f64)?
+                - spans[k].patch.point(0.0, j as f64)?)
+            .length();
+            spans[k].distance[j] += gap;
+        }
+    }
+    caps.sort_by(|x, y| x.t_range.0.total_cmp(&y.t_range.0));
     let mut breakpoints: Vec<f64> = spans.iter().map(|s| s.a).collect();
     breakpoints.push(spans.last().map_or(te, |s| s.b));
     let patches: Vec<RationalSurface> = spans.iter().map(|s| s.patch.clone()).collect();
     let surface = join_patches(&patches, &breakpoints)?;
+
     let fold = |f: fn(&Span) -> f64| spans.iter().map(f).fold(0.0, f64::max);
     Ok(Connection {
         surface,
@@ -270,6 +316,7 @@ pub fn connect(
         max_boundary_error: [fold(|s| s.distance[0]), fold(|s| s.distance[1])],
         max_angle_error: fold(|s| s.angle),
         closed,
+        caps,
     })
 }
 
@@ -304,13 +351,124 @@ fn check_options(o: &ConnectOptions) -> Result<(), Error> {
 /// The largest patch count and sample count [`connect`] accepts.
 pub const CONNECT_MAX_PATCHES: usize = 1 << 16;
 
-/// Open curves: the correspondence must pair C₀'s ends with C₁'s ends.
+/// What the trace leaves uncovered at one end of C₀.
+#[derive(Clone, Copy, Debug)]
+enum Gap {
+    /// C₀ ends first at `theta` (= its domain end) with C₁ at `phi`: the
+    /// cone from C₀(θ) over C₁ from φ onwards, in the direction `sigma`.
+    RestOfC1 {
+        end: CurveEnd,
+        theta: f64,
+        phi: f64,
+        sigma: f64,
+        length: f64,
+    },
+    /// C₁ ends first at C₀'s `theta`: the cone from C₁'s end point over C₀
+    /// from θ to C₀'s domain end `limit`.
+    RestOfC0 {
+        end: CurveEnd,
+        theta: f64,
+        phi: f64,
+        limit: f64,
+    },
+}
+
+impl Gap {
+    /// The cap and the source of its spans.
+    fn source<'a>(
+        self,
+        c0: &'a BSplineCurve,
+        c1: &'a BSplineCurve,
+        alpha: Plane,
+        beta: Plane,
+        o: &ConnectOptions,
+    ) -> (EndCap, CapSource<'a>) {
+        match self {
+            Gap::RestOfC1 {
+                end,
+                theta,
+                phi,
+                sigma,
+                length,
+            } => {
+                let vertex = c0.point(theta).unwrap_or(DVec3::ZERO);
+                // Before C₀'s start the cap runs backwards in t.
+                let t_range = match end {
+                    CurveEnd::Start => (theta - length, theta),
+                    CurveEnd::End => (theta, theta + length),
+                };
+                let far = phi
+                    + sigma
+                        * (if end == CurveEnd::Start {
+                            -length
+                        } else {
+                            length
+                        });
+                let cap = EndCap {
+                    at: end,
+                    vertex: Point::from_cartesian(vertex).unwrap_or(Point::ORIGIN),
+                    vertex_on: 0,
+                    covered: (phi.min(far), phi.max(far)),
+                    t_range,
+                };
+                let source = CapSource {
+                    curve: c1,
+                    row: 1,
+                    vertex,
+                    t0: theta,
+                    s0: phi,
+                    sigma,
+                    periodic: false,
+                    alpha,
+                    beta,
+                    continuity: o.continuity,
+                    samples: o.samples,
+                };
+                (cap, source)
+            }
+            Gap::RestOfC0 {
+                end,
+                theta,
+                phi,
+                limit,
+            } => {
+                let vertex = c1.point(phi).unwrap_or(DVec3::ZERO);
+                let t_range = (theta.min(limit), theta.max(limit));
+                let cap = EndCap {
+                    at: end,
+                    vertex: Point::from_cartesian(vertex).unwrap_or(Point::ORIGIN),
+                    vertex_on: 1,
+                    covered: t_range,
+                    t_range,
+                };
+                let source = CapSource {
+                    curve: c0,
+                    row: 0,
+                    vertex,
+                    t0: theta,
+                    s0: theta,
+                    sigma: 1.0,
+                    periodic: false,
+                    alpha,
+                    beta,
+                    continuity: o.continuity,
+                    samples: o.samples,
+                };
+                (cap, source)
+            }
+        }
+    }
+}
+
+/// Open curves: the correspondence must pair C₀'s ends with C₁'s ends, or
+/// (with caps) the gaps at both ends; a closed C₀ must be traced whole.
 fn check_ends(
     env: &Envelope<BSplineCurve, BSplineCurve>,
     c0: &BSplineCurve,
     c1: &BSplineCurve,
     closed: bool,
-) -> Result<(), Error> {
+    caps: bool,
+) -> Result<[Option<Gap>; 2], Error> {
     let (a0, b0) = c0.domain();
     let (a1, b1) = c1.domain();
     let (ts, te) = env.theta_range();
@@ -318,27 +476,61 @@ fn check_ends(
     if closed {
         // The trace must run over the whole domain; φ wraps with C₁.
         if ts > a0 + tol * (b0 - a0) || te < b0 - tol * (b0 - a0) {
+            let start_short = ts > a0 + tol * (b0 - a0);
             return Err(Error::Connect(ConnectDefect::IncompatibleEnd {
-                end: usize::from(ts <= a0 + tol * (b0 - a0)),
-                theta: if ts > a0 { ts } else { te },
+                end: usize::from(!start_short),
+                theta: if start_short { ts } else { te },
                 phi: f64::NAN,
             }));
         }
-        return Ok(());
+        return Ok([None, None]);
     }
-    for (end, theta) in [(0, ts), (1, te)] {
-        let on_end = |t: f64| (t - a0).abs().min((t - b0).abs()) <= tol * (b0 - a0);
-        let phi = env.phi(theta)?;
+    let mut gaps = [None, None];
+    for (k, (end, theta, limit)) in [(CurveEnd::Start, ts, a0), (CurveEnd::End, te, b0)]
+        .into_iter()
+        .enumerate()
+    {
+        let frame = env.at(theta)?;
+        let phi = frame.phi;
         let at_end = (phi - a1).abs().min((phi - b1).abs()) <= tol * (b1 - a1);
-        if !on_end(theta) || !at_end {
+        let on_end = (theta - limit).abs() <= tol * (b0 - a0);
+        if on_end && at_end {
+            continue;
+        }
+        if !caps {
             return Err(Error::Connect(ConnectDefect::IncompatibleEnd {
-                end,
+                end: k,
                 theta,
                 phi,
             }));
         }
+        gaps[k] = Some(if !on_end {
+            Gap::RestOfC0 {
+                end,
+                theta,
+                phi,
+                limit,
+            }
+        } else {
+            // Continue C₁ the way the correspondence runs (backwards at the start).
+            let forward = frame.phi_prime > 0.0;
+            let sigma: f64 = if forward { 1.0 } else { -1.0 };
+            let length = match (end, forward) {
+                (CurveEnd::End, true) => b1 - phi,
+                (CurveEnd::End, false) => phi - a1,
+                (CurveEnd::Start, true) => phi - a1,
+                (CurveEnd::Start, false) => b1 - phi,
+            };
+            Gap::RestOfC1 {
+                end,
+                theta,
+                phi,
+                sigma,
+                length,
+            }
+        });
     }
-    Ok(())
+    Ok(gaps)
 }
 
 /// Domain ends, the distinct knots of C₀ and the cusps, without near
@@ -390,8 +582,8 @@ fn smooth_order(c: Smoothness) -> f64 {
 /// A span without a patch is bisected. Spans are screened first by the
 /// row → curve distances alone (stopping at the first sample over the
 /// tolerance); only candidates get the full measurement.
-fn refine(
-    ctx: &Context<'_>,
+fn refine<S: SpanSource>(
+    ctx: &S,
     initial: Vec<f64>,
     cusps: &[f64],
     o: &ConnectOptions,
@@ -432,7 +624,7 @@ fn refine(
             vec![0.5]
         } else if at_cusp(a) || at_cusp(b) {
             let f = (0.7 / error)
-                .powf(1.0 / cusp_order(ctx.continuity))
+                .powf(1.0 / cusp_order(ctx.continuity()))
                 .clamp(0.1, 0.5);
             match (at_cusp(a), at_cusp(b)) {
                 (true, true) => vec![f, 1.0 - f],
@@ -441,7 +633,7 @@ fn refine(
             }
         } else {
             let k = (error / 0.7)
-                .powf(1.0 / smooth_order(ctx.continuity))
+                .powf(1.0 / smooth_order(ctx.continuity()))
                 .ceil()
                 .clamp(2.0, 8.0);
             (1..k as usize).map(|i| i as f64 / k).collect()
@@ -469,6 +661,30 @@ fn refine(
         }
     }
     Ok(done)
+}
+
+/// A family of spans that [`refine`] can build and measure: the envelope
+/// between the curves, or an end cap.
+pub(super) trait SpanSource {
+    fn continuity(&self) -> Smoothness;
+    fn patch(&self, a: f64, b: f64) -> Result<RationalSurface, Error>;
+    fn screen(&self, patch: &RationalSurface, a: f64, b: f64, limit: f64) -> Result<f64, Error>;
+    fn span_of(&self, patch: RationalSurface, a: f64, b: f64) -> Result<Span, Error>;
+}
+
+impl SpanSource for Context<'_> {
+    fn continuity(&self) -> Smoothness {
+        self.continuity
+    }
+    fn patch(&self, a: f64, b: f64) -> Result<RationalSurface, Error> {
+        Context::patch(self, a, b)
+    }
+    fn screen(&self, patch: &RationalSurface, a: f64, b: f64, limit: f64) -> Result<f64, Error> {
+        Context::screen(self, patch, a, b, limit)
+    }
+    fn span_of(&self, patch: RationalSurface, a: f64, b: f64) -> Result<Span, Error> {
+        Context::span_of(self, patch, a, b)
+    }
 }
 
 /// What every span needs.
@@ -580,7 +796,7 @@ impl Context<'_> {
         // A parabolic step at each largest sample.
         let mut out = [0.0; 2];
         for (j, d) in dist.iter().enumerate() {
-            out[j] = refine_max(d, |s| Ok(self.sample(&rows, s, range)?.0[j]))?;
+            out[j] = refine_max(d, |s| self.sample_row(&rows, s, range, j))?;
         }
         let angle = refine_max(&ang, |s| Ok(self.sample(&rows, s, range)?.1))?;
         Ok((out, angle))
@@ -626,6 +842,35 @@ impl Context<'_> {
         Ok(([d0.max(e0), d1.max(e1)], angle))
     }
 
+    /// The distance of [`Context::sample`] for one row only.
+    fn sample_row(
+        &self,
+        rows: &[BSplineCurve; 2],
+        s: f64,
+        (a, b, pa, pb): (f64, f64, f64, f64),
+        j: usize,
+    ) -> Result<f64, Error> {
+        let x = rows[j].point(s)?;
+        Ok(if j == 0 {
+            let theta = a + s * (b - a);
+            let (_, d) = foot(self.c0, x, theta, a.min(b), a.max(b), false)?;
+            let (_, e) = foot(&rows[0], self.c0.point(theta)?, s, 0.0, 1.0, false)?;
+            d.max(e)
+        } else {
+            let phi = pa + s * (pb - pa);
+            let (_, d) = foot(self.c1, x, phi, pa.min(pb), pa.max(pb), self.closed1)?;
+            let (_, e) = foot(
+                &rows[1],
+                self.c1.point(self.wrap1(phi))?,
+                s,
+                0.0,
+                1.0,
+                false,
+            )?;
+            d.max(e)
+        })
+    }
+
     /// C₁'s parameter wrapped into its domain when C₁ is closed.
     fn wrap1(&self, phi: f64) -> f64 {
         let (s, e) = self.c1.domain();
@@ -638,36 +883,56 @@ impl Context<'_> {
 }
 
 /// The unsigned angle between two planes' normals, in [0, π/2].
-fn angle_between(a: DVec3, b: DVec3) -> f64 {
+pub(super) fn angle_between(a: DVec3, b: DVec3) -> f64 {
     a.cross(b).length().atan2(a.dot(b).abs())
 }
 
-/// The largest sample, refined by one parabolic step through it and its
-/// neighbours (never below the largest sample).
-fn refine_max(v: &[f64], at: impl Fn(f64) -> Result<f64, Error>) -> Result<f64, Error> {
+/// Golden-section iterations per bracket of [`refine_max`]: the bracket of
+/// width 2/n shrinks to 0.618¹⁶ ≈ 5e-4 of it, so the peak value is found to
+/// about 1e-7 of its size (the error is quadratic in the position).
+const GOLDEN_ITERATIONS: usize = 16;
+
+/// The largest of the samples `v` (at s = k/n) refined by golden-section
+/// search in the brackets [s_{k−1}, s_{k+1}] of the largest interior local
+/// maximum and of the second if it is within 10 % of it (a sampled maximum of a smooth error lies up to 1/(2n)
+/// from the true one and falls short by up to ~ (π/2n)²/2 of it: 0.2 % for
+/// n = 24); never below the largest sample.
+pub(super) fn refine_max(v: &[f64], at: impl Fn(f64) -> Result<f64, Error>) -> Result<f64, Error> {
     let n = v.len() - 1;
-    let (k, &m) = v
-        .iter()
-        .enumerate()
-        .max_by(|x, y| x.1.total_cmp(y.1))
-        .expect("samples");
-    if k == 0 || k == n {
-        return Ok(m);
+    let mut peaks: Vec<usize> = (1..n)
+        .filter(|&k| v[k] >= v[k - 1] && v[k] >= v[k + 1])
+        .collect();
+    peaks.sort_by(|&x, &y| v[y].total_cmp(&v[x]));
+    let mut best = v.iter().copied().fold(0.0, f64::max);
+    let phi = 0.5 * (5f64.sqrt() - 1.0);
+    let top = peaks.first().map_or(0.0, |&k| v[k]);
+    for &k in peaks.iter().take(2).filter(|&&k| v[k] >= 0.9 * top) {
+        let (mut lo, mut hi) = ((k - 1) as f64 / n as f64, (k + 1) as f64 / n as f64);
+        let mut x1 = hi - phi * (hi - lo);
+        let mut x2 = lo + phi * (hi - lo);
+        let (mut f1, mut f2) = (at(x1)?, at(x2)?);
+        for _ in 0..GOLDEN_ITERATIONS {
+            if f1 >= f2 {
+                hi = x2;
+                (x2, f2) = (x1, f1);
+                x1 = hi - phi * (hi - lo);
+                f1 = at(x1)?;
+            } else {
+                lo = x1;
+                (x1, f1) = (x2, f2);
+                x2 = lo + phi * (hi - lo);
+                f2 = at(x2)?;
+            }
+        }
+        best = best.max(f1).max(f2);
     }
-    let (l, r) = (v[k - 1], v[k + 1]);
-    let den = l - 2.0 * m + r;
-    if !(den < 0.0) {
-        return Ok(m);
-    }
-    let offset = (0.5 * (l - r) / den).clamp(-0.5, 0.5);
-    let s = (k as f64 + offset) / n as f64;
-    Ok(m.max(at(s)?))
+    Ok(best)
 }
 
 /// The foot point of x on the curve near `guess` within [lo, hi] widened
 /// by half its length (periodic for a closed curve): Newton's method on
 /// (C(t) − x)·C′(t) = 0; returns (t, distance).
-fn foot<C: PointCurve>(
+pub(super) fn foot<C: PointCurve>(
     curve: &C,
     x: DVec3,
     guess: f64,

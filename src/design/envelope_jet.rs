@@ -11,6 +11,11 @@ use super::envelope::{det, theta_grid};
 use crate::error::EnvelopeDefect;
 use crate::{DualBezier, Envelope, EnvelopeFrame, Error, PointCurve, TraceOptions};
 
+/// ‖R′‖ relative to the sum of the sizes of the terms it is computed from,
+/// at or below which the point of regression counts as stationary and the
+/// cusp function as 0 (rounding of a cone's R′ = 0 is ≈ 1e-16 of them).
+const STATIONARY_TOLERANCE: f64 = 1e-10;
+
 /// Subsamples per trace interval at which [`Envelope::cusps`] looks for
 /// sign changes of the cusp function.
 const CUSP_SUBSAMPLES: usize = 8;
@@ -64,7 +69,7 @@ pub struct EnvelopeJet {
     /// (closed form).
     pub planes: [DVec4; 3],
     /// The scale-free cusp function (r₀s₁ − r₁s₀)/(‖r‖‖s‖) ∈ [−1, 1]
-    /// ([`Envelope::cusps`]); 0 where R′ = 0.
+    /// ([`Envelope::cusps`]); 0 where R′ = 0 to rounding (‖R′‖ ≤ 1e-10 of its terms).
     pub cusp: f64,
 }
 
@@ -172,12 +177,19 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
         let (a, b) = (n.length_squared(), phi1 * n.dot(m));
         let a_1 = 2.0 * n.dot(n1);
         let b_1 = phi2 * n.dot(m) + phi1 * (n1.dot(m) + n.dot(m1));
-        let cusp = cusp_function(
-            [-b, a],
-            (a_1 * p1 + a * phi1 * b1 - b_1 * p0 - b * a1, a_1 - b_1),
-            p0,
-            d,
-        );
+        let terms = [a_1 * p1, a * phi1 * b1, b_1 * p0, b * a1];
+        let x = terms[0] + terms[1] - terms[2] - terms[3];
+        let w = a_1 - b_1;
+        // R′ at the rounding floor of its own terms: R is stationary (a
+        // cone's or a cylinder's vertex), and rounding must not make sign
+        // changes there.
+        let floor = STATIONARY_TOLERANCE
+            * (terms.iter().map(|t| t.length()).sum::<f64>() + a_1.abs() + b_1.abs());
+        let cusp = if x.length().hypot(w) <= floor {
+            0.0
+        } else {
+            cusp_function([-b, a], (x, w), p0, d)
+        };
         if planes.iter().any(|v| !v.is_finite()) || !cusp.is_finite() {
             return Err(Error::Envelope(EnvelopeDefect::NoTangentPlane {
                 theta,

@@ -63,7 +63,7 @@ use crate::{Counted, Error, Plane, RationalSurface};
 /// one per datum, [`Error::NonFinite`] (its index), [`Error::ParametersNotIncreasing`];
 /// [`Error::HermiteInterval`] with the interval's index k (data k and
 /// k + 1) and the [`direct_patch`] error as its cause (the first failing
-/// interval); then the errors of [`KnotVector::new`] (spans too short
+/// interval); then the errors of [`KnotVector::new`](crate::KnotVector::new) (spans too short
 /// relative to the range) and [`RationalSurface::new`] (a β factor σₖ
 /// that over- or underflows on a very long chain).
 ///

@@ -186,26 +186,50 @@ fn conical(j0: &Jet, j1: &Jet) -> Option<DVec4> {
 /// The plane M of pencil(g₀) closest to pencil(g₁) (their common plane
 /// when the generators meet).
 fn common_plane(j0: &Jet, j1: &Jet) -> Option<DVec4> {
-    // M: the plane of the pencil g₀ through a point of g₁ off g₀ — the
-    // common plane of pencil(g₀) and pencil(g₁) (least squares over both).
+    // M ⊃ g₀ through the point X of g₁ farthest from g₀ (g₁'s other points
+    // approach V ∈ g₀): X maximizes (a₀·X)² + (b₀·X)² over the unit points
+    // of g₁, the orthogonal complement of its pencil.
     let (a0, b0) = orthonormal_pencil(j0.planes[0], j0.planes[1]);
     let (a1, b1) = orthonormal_pencil(j1.planes[0], j1.planes[1]);
-    // M = x·a0 + y·b0 closest to span(a1, b1): the top singular pair of
-    // the 2×2 matrix of inner products.
-    let g = [[a0.dot(a1), a0.dot(b1)], [b0.dot(a1), b0.dot(b1)]];
-    let p = g[0][0] * g[0][0] + g[0][1] * g[0][1];
-    let q = g[0][0] * g[1][0] + g[0][1] * g[1][1];
-    let r = g[1][0] * g[1][0] + g[1][1] * g[1][1];
-    // Largest eigenvector of [[p, q], [q, r]].
+    // Gram–Schmidt of the coordinate vectors against a₁, b₁, taking the
+    // longest remainder each time (at least 1/2 long: the remainders' squares
+    // sum to the dimension left).
+    let mut basis: Vec<DVec4> = Vec::with_capacity(2);
+    for _ in 0..2 {
+        let best = [DVec4::X, DVec4::Y, DVec4::Z, DVec4::W]
+            .map(|e| {
+                let mut v = e - e.dot(a1) * a1 - e.dot(b1) * b1;
+                for q in &basis {
+                    v -= v.dot(*q) * *q;
+                }
+                v
+            })
+            .into_iter()
+            .max_by(|x, y| x.length().total_cmp(&y.length()))?;
+        basis.push(best / best.length());
+    }
+    let (e1, e2) = (basis[0], basis[1]);
+    // G = [[a₀·e₁, a₀·e₂], [b₀·e₁, b₀·e₂]]: the top right singular vector of G.
+    let g = [[a0.dot(e1), a0.dot(e2)], [b0.dot(e1), b0.dot(e2)]];
+    let p = g[0][0] * g[0][0] + g[1][0] * g[1][0];
+    let q = g[0][0] * g[0][1] + g[1][0] * g[1][1];
+    let r = g[0][1] * g[0][1] + g[1][1] * g[1][1];
     let l = 0.5 * (p + r) + (0.25 * (p - r) * (p - r) + q * q).sqrt();
-    let (x, y) = if q.abs() > 1e-300 {
+    let (x, y) = if (l - p).abs() >= (l - r).abs() {
         (q, l - p)
-    } else if p >= r {
-        (1.0, 0.0)
     } else {
-        (0.0, 1.0)
+        (l - r, q)
     };
-    let m = x * a0 + y * b0;
+    let len = x.hypot(y);
+    if !(len > 0.0) {
+        return None;
+    }
+    let point = (x * e1 + y * e2) / len;
+    let m = b0.dot(point) * a0 - a0.dot(point) * b0;
+    // The sign that puts M between τ₀ and τ₁ (the arc (τ₀, w·M, τ₁), w > 0,
+    // that the cubic follows), as τ₀ + τ₁ is for a short arc.
+    let mid = j0.planes[0] / j0.planes[0].length() + j1.planes[0] / j1.planes[0].length();
+    let m = if m.dot(mid) < 0.0 { -m } else { m };
     let len = m.length();
     (len > 0.0 && len.is_finite()).then(|| m / len)
 }

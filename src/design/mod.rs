@@ -8,6 +8,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
+mod cap;
 mod class3;
 mod connect;
 mod direct;
@@ -22,6 +23,7 @@ mod reduce;
 mod section_blossom;
 mod trim;
 
+pub use cap::{CurveEnd, EndCap};
 pub use class3::{
     ConicJoin, CubicThroughConics, WeightAdjustment, cubic_developable_through_conics,
     tangent_plane_conic,

@@ -301,3 +301,66 @@ proptest! {
         prop_assert!(c.surface.is_developable(1e-9).unwrap());
     }
 }
+
+/// An arc of the circle of radius r in the plane z (parameters of the
+/// 9-point NURBS: 1 per quarter turn).
+fn arc(r: f64, z: f64, a: f64, b: f64) -> BSplineCurve {
+    horizontal(r, r, z).segment(a, b).unwrap()
+}
+
+#[test]
+fn open_arcs_get_conical_end_caps() {
+    use developable::CurveEnd;
+    for continuity in BOTH {
+        let mut o = ConnectOptions::new(continuity, 1e-7);
+        o.end_caps = true;
+        // C₁ ends first (at 3π/4): the cap's vertex is C₁'s end point, over
+        // the rest of C₀ (parameters 1.5 to 2).
+        let (c0, c1) = (arc(1.0, 0.0, 0.0, 2.0), arc(2.0, 1.0, 0.0, 1.5));
+        let c = connect(&c0, &c1, &o).unwrap();
+        assert_eq!(c.caps.len(), 1, "{:?}", c.caps);
+        let cap = c.caps[0];
+        assert_eq!((cap.at, cap.vertex_on), (CurveEnd::End, 1));
+        let v = cap.vertex.to_cartesian().unwrap();
+        assert!((v - c1.point(1.5).unwrap()).length() < 1e-12);
+        assert!((cap.t_range.0 - 1.5).abs() < 1e-9 && cap.t_range.1 == 2.0);
+        assert_eq!(c.surface.domain_t(), (0.0, 2.0));
+        assert!((c.surface.point(2.0, 1.0).unwrap() - v).length() < 1e-12);
+        assert!((c.surface.point(2.0, 0.0).unwrap() - c0.point(2.0).unwrap()).length() < 1e-12);
+        let sampled = sampled_errors(&c, &c0, &c1);
+        assert!(
+            sampled[0].max(sampled[1]) <= 1e-7 * (1.0 + 1e-3),
+            "{sampled:?}"
+        );
+        // G¹ at the cap's generator: both sides' tangent planes agree.
+        let t = cap.t_range.0;
+        let normal = |t: f64| {
+            let d = c.surface.cartesian_partials(t, 0.5).unwrap();
+            d.s_t.cross(d.s_u).normalize()
+        };
+        let (l, r) = (normal(t - 1e-7), normal(t + 1e-7));
+        assert!(l.cross(r).length() < 1e-5, "{l} {r}");
+        // C₀ ends first: the cone from C₀'s end over the rest of C₁, after
+        // C₀'s domain in t.
+        let (c0, c1) = (arc(1.0, 0.0, 0.0, 1.5), arc(2.0, 1.0, 0.0, 2.0));
+        let c = connect(&c0, &c1, &o).unwrap();
+        assert_eq!(c.caps.len(), 1);
+        let cap = c.caps[0];
+        assert_eq!((cap.at, cap.vertex_on), (CurveEnd::End, 0));
+        assert!((cap.t_range.1 - 2.0).abs() < 1e-9, "{:?}", cap);
+        let sampled = sampled_errors(&c, &c0, &c1);
+        assert!(
+            sampled[0].max(sampled[1]) <= 1e-7 * (1.0 + 1e-3),
+            "{sampled:?}"
+        );
+        // Without caps: the typed error.
+        o.end_caps = false;
+        assert!(matches!(
+            connect(&c0, &c1, &o),
+            Err(Error::Connect(ConnectDefect::IncompatibleEnd {
+                end: 1,
+                ..
+            }))
+        ));
+    }
+}
