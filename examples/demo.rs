@@ -31,9 +31,16 @@
 //!    given point, a G² continuation, the cone and the cylinder over a
 //!    circle, the tangent developable of the twisted cubic and a
 //!    developable designed from its traces in two views.
+//! 8. Connecting two curves (§6): the developable between the circle r = 1
+//!    in z = 0 and the ellipse 1.5 × 0.8 in z = 1 — a table of uniform
+//!    patch counts N against the measured errors for G¹ and G², the
+//!    adaptive result to 1e-6 (patches, errors, cusps, time), independent
+//!    checks of the reported errors, the cusps and developability, the
+//!    exact cone between two coaxial circles, an OBJ mesh and an SVG
+//!    drawing (`connect.svg`, in the mesh folder).
 
 use developable::prelude::*;
-use developable::projective_distance;
+use developable::{ConnectOptions, Connection, Smoothness, connect, projective_distance};
 use glam::{DMat4, DVec3, DVec4};
 
 struct Report {
@@ -227,6 +234,7 @@ fn main() -> Result<(), Error> {
 
     developables(&mut r, &cubic, &u)?;
     design(&mut r, &cubic)?;
+    connecting(&mut r)?;
 
     if r.failed > 0 {
         eprintln!("{} check(s) failed", r.failed);
@@ -292,13 +300,7 @@ fn kind_name(kind: DevelopableKind) -> String {
 
 fn developables(r: &mut Report, cubic: &BezierCurve, bspline: &DualBSpline) -> Result<(), Error> {
     println!("6. developables converted to rational (2m − 2, 1) tensor-product patches");
-    let folder = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "out/meshes".to_string());
-    if let Err(e) = std::fs::create_dir_all(&folder) {
-        eprintln!("cannot create {folder}: {e}");
-        std::process::exit(1);
-    }
+    let folder = mesh_folder();
     let pl = |a, b, c, d| Plane::from_equation(a, b, c, d);
     let w = std::f64::consts::FRAC_1_SQRT_2;
     let radius = 1.5;
@@ -470,9 +472,32 @@ fn row<C: PlaneCurve>(
     })
 }
 
+/// The output folder: the first argument, default `out/meshes` (created;
+/// exits on an I/O error).
+fn mesh_folder() -> String {
+    let folder = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "out/meshes".to_string());
+    if let Err(e) = std::fs::create_dir_all(&folder) {
+        eprintln!("cannot create {folder}: {e}");
+        std::process::exit(1);
+    }
+    folder
+}
+
 /// Writes a surface's mesh as `folder/name.obj` (exits on an I/O error).
 fn write_mesh(surface: &RationalSurface, name: &str, folder: &str) -> Result<(), Error> {
-    let mesh = surface.tessellate(60, 8)?;
+    write_mesh_with(surface, name, folder, 60)
+}
+
+/// [`write_mesh`] with `nt` intervals along t.
+fn write_mesh_with(
+    surface: &RationalSurface,
+    name: &str,
+    folder: &str,
+    nt: usize,
+) -> Result<(), Error> {
+    let mesh = surface.tessellate(nt, 8)?;
     let path = format!(
         "{folder}/{}.obj",
         name.replace([' ', '+', '-', ','], "_").replace("__", "_")
@@ -803,4 +828,351 @@ fn quarter_cone() -> Result<DualBezier, Error> {
         DVec4::new(w, w, -w, 0.0),
         DVec4::new(0.0, 1.0, -1.0, 0.0),
     ])
+}
+
+/// The ellipse (a·cos, b·sin) in the plane z = h as the standard 9-point
+/// rational quadratic NURBS (weights 1, 1/√2, …; knots 0 0 0 1 1 2 2 3 3 4
+/// 4 4): parameter k ∈ {0, 1, 2, 3} is the angle k·π/2.
+fn ellipse(a: f64, b: f64, h: f64) -> Result<BSplineCurve, Error> {
+    let w = std::f64::consts::FRAC_1_SQRT_2;
+    let p = [
+        (1.0, 0.0),
+        (1.0, 1.0),
+        (0.0, 1.0),
+        (-1.0, 1.0),
+        (-1.0, 0.0),
+        (-1.0, -1.0),
+        (0.0, -1.0),
+        (1.0, -1.0),
+        (1.0, 0.0),
+    ]
+    .map(|(x, y)| DVec3::new(a * x, b * y, h));
+    let knots = KnotVector::new(
+        2,
+        vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
+    )?;
+    RationalBSpline::from_weighted(knots, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0])
+}
+
+/// The distance of x from the ellipse (a·cos s, b·sin s, h), independent of
+/// the library: Newton's method on (E(s) − x)·E′(s) = 0 from the angle of
+/// x in the ellipse's own coordinates (x lies near the ellipse here).
+fn distance_to_ellipse(x: DVec3, a: f64, b: f64, h: f64) -> f64 {
+    let mut s = (x.y / b).atan2(x.x / a);
+    for _ in 0..30 {
+        let (sin, cos) = s.sin_cos();
+        let (ex, ey) = (a * cos - x.x, b * sin - x.y);
+        let (dx, dy) = (-a * sin, b * cos);
+        let g = ex * dx + ey * dy;
+        let gp = dx * dx + dy * dy - ex * a * cos - ey * b * sin;
+        if !(gp > 0.0) {
+            break;
+        }
+        let step = g / gp;
+        s -= step;
+        if step.abs() < 1e-16 {
+            break;
+        }
+    }
+    let (sin, cos) = s.sin_cos();
+    (DVec3::new(a * cos, b * sin, h) - x).length()
+}
+
+/// The largest distances of the rows u = 0 and u = 1 of a connection
+/// between the circle r = 1 in z = 0 and the ellipse 1.5 × 0.8 in z = 1
+/// from those curves, sampled `per_patch` times on every patch and measured
+/// in closed form (circle) or by [`distance_to_ellipse`].
+fn sampled_row_distance(c: &Connection, per_patch: usize) -> Result<[f64; 2], Error> {
+    let mut worst = [0.0_f64; 2];
+    for w in c.breakpoints.windows(2) {
+        for i in 0..=per_patch {
+            let t = w[0] + (w[1] - w[0]) * i as f64 / per_patch as f64;
+            let p = c.surface.point(t, 0.0)?;
+            worst[0] = worst[0].max((p.x.hypot(p.y) - 1.0).hypot(p.z));
+            let q = c.surface.point(t, 1.0)?;
+            worst[1] = worst[1].max(distance_to_ellipse(q, 1.5, 0.8, 1.0));
+        }
+    }
+    Ok(worst)
+}
+
+/// Section 8: the developable connecting two curves (§6).
+fn connecting(r: &mut Report) -> Result<(), Error> {
+    println!("8. connecting two curves (§6): circle r = 1 in z = 0 to ellipse 1.5 × 0.8 in z = 1");
+    let folder = mesh_folder();
+    let (c0, c1) = (ellipse(1.0, 1.0, 0.0)?, ellipse(1.5, 0.8, 1.0)?);
+    let uniform = |continuity, n| ConnectOptions {
+        patches: Some(n),
+        ..ConnectOptions::new(continuity, 1e-6)
+    };
+    let both = [Smoothness::G1, Smoothness::G2];
+
+    // (a) Uniform breakpoints: the measured errors against N.
+    println!(
+        "  N uniform patches from θ = 0: max distance of the row u = 1 from C₁, max tangent-plane angle (rad), order"
+    );
+    println!(
+        "  {:>4}  {:>10} {:>10} {:>5}  {:>10} {:>10} {:>5}",
+        "N", "G¹ dist", "G¹ angle", "order", "G² dist", "G² angle", "order"
+    );
+    let mut previous: [Option<f64>; 2] = [None; 2];
+    let mut refused = Vec::new();
+    for n in [2, 4, 8, 16, 32, 64] {
+        let mut cells = String::new();
+        for (k, continuity) in both.into_iter().enumerate() {
+            match connect(&c0, &c1, &uniform(continuity, n)) {
+                Ok(c) => {
+                    let d = c.max_boundary_error[1];
+                    let order =
+                        previous[k].map_or(String::new(), |p| format!("{:.1}", (p / d).log2()));
+                    previous[k] = Some(d);
+                    cells += &format!("  {d:>10.2e} {:>10.2e} {order:>5}", c.max_angle_error);
+                }
+                Err(e) => {
+                    previous[k] = None;
+                    cells += &format!("  {:>27}", "no solution");
+                    refused.push((n, continuity, e));
+                }
+            }
+        }
+        println!("  {n:>4}{cells}");
+    }
+    for (n, continuity, e) in &refused {
+        println!("  N = {n}, {continuity:?}: {e}");
+    }
+    r.check(
+        "N = 2 refused for G¹ and G² (parallel end tangents)",
+        if refused.iter().filter(|(n, ..)| *n == 2).count() == 2 {
+            0.0
+        } else {
+            1.0
+        },
+        0.0,
+    );
+
+    // (b) Adaptive to 1e-6: breakpoints at the knots and the cusps, spans
+    // bisected where the measured error is too large.
+    let mut adaptive = Vec::new();
+    for continuity in both {
+        let options = ConnectOptions::new(continuity, 1e-6);
+        let mut best = f64::INFINITY;
+        let mut result = None;
+        for _ in 0..5 {
+            let start = std::time::Instant::now();
+            let c = connect(&c0, &c1, &options)?;
+            best = best.min(start.elapsed().as_secs_f64() * 1e3);
+            result = Some(c);
+        }
+        let Some(c) = result else { unreachable!() };
+        println!(
+            "  adaptive {continuity:?} to 1e-6: {} patches, distance to C₀ {:.2e}, to C₁ {:.2e}, angle {:.2e} rad, cusps at θ = {:?}, {best:.2} ms",
+            c.patches(),
+            c.max_boundary_error[0],
+            c.max_boundary_error[1],
+            c.max_angle_error,
+            c.cusps
+                .iter()
+                .map(|t| (t * 1e12).round() / 1e12)
+                .collect::<Vec<_>>()
+        );
+        adaptive.push(c);
+    }
+
+    // (c) Checks.
+    for c in &adaptive {
+        let name = format!("{:?}", c.continuity);
+        r.check(
+            &format!("adaptive {name}: reported boundary distance ≤ 1e-6"),
+            c.max_boundary_error[0].max(c.max_boundary_error[1]),
+            1e-6,
+        );
+        let sampled = sampled_row_distance(c, 200)?;
+        let excess = (0..2)
+            .map(|j| sampled[j] / c.max_boundary_error[j] - 1.0)
+            .fold(f64::NEG_INFINITY, f64::max);
+        r.check(
+            &format!("adaptive {name}: sampled row distance / reported − 1"),
+            excess,
+            1e-3,
+        );
+        let cusps = if c.cusps.len() == 4 {
+            c.cusps
+                .iter()
+                .enumerate()
+                .map(|(k, &t)| {
+                    let on_break = c
+                        .breakpoints
+                        .iter()
+                        .map(|b| (b - t).abs())
+                        .fold(f64::INFINITY, f64::min);
+                    (t - k as f64).abs().max(on_break)
+                })
+                .fold(0.0, f64::max)
+        } else {
+            f64::INFINITY
+        };
+        r.check(
+            &format!("adaptive {name}: 4 cusps at θ = 0, 1, 2, 3, each a breakpoint"),
+            cusps,
+            1e-12,
+        );
+        let defect = c.surface.developability_defect()?;
+        r.check(
+            &format!("adaptive {name}: developability defect (is_developable(1e-9))"),
+            if c.surface.is_developable(1e-9)? {
+                defect
+            } else {
+                f64::INFINITY
+            },
+            1e-13,
+        );
+    }
+    // Two coaxial circles (radii 1 and 2, z = 0 and z = 1): the cone r = 1 + z.
+    let big = ellipse(2.0, 2.0, 1.0)?;
+    for continuity in both {
+        let c = connect(&c0, &big, &ConnectOptions::new(continuity, 1e-9))?;
+        let mut worst = c.max_boundary_error[0].max(c.max_boundary_error[1]);
+        let (t0, t1) = c.surface.domain_t();
+        for i in 0..=200 {
+            for j in 0..=4 {
+                let t = t0 + (t1 - t0) * i as f64 / 200.0;
+                let p = c.surface.point(t, j as f64 / 4.0)?;
+                worst = worst.max((p.x.hypot(p.y) - (1.0 + p.z)).abs());
+            }
+        }
+        r.check(
+            &format!(
+                "coaxial circles, {continuity:?}, {} patches: on r = 1 + z, errors",
+                c.patches()
+            ),
+            worst,
+            1e-13,
+        );
+    }
+
+    // (d), (e) The adaptive G² surface as a mesh and as a drawing.
+    let g2 = &adaptive[1];
+    write_mesh_with(&g2.surface, "connect circle ellipse G2", &folder, 480)?;
+    let path = format!("{folder}/connect.svg");
+    if let Err(e) = std::fs::write(&path, connect_svg(&c0, &c1, g2)?) {
+        eprintln!("cannot write {path}: {e}");
+        std::process::exit(1);
+    }
+    println!("  written: {folder}/connect_circle_ellipse_G2.obj, {path}");
+    Ok(())
+}
+
+/// An SVG drawing of a connection in a fixed orthographic view (azimuth
+/// 30°, elevation 25°): the boundary curves, the rulings at the
+/// breakpoints and 60 evenly spaced ones (fainter where they lie on the
+/// far side), the rulings at the cusps of the line of regression, the
+/// breakpoints on C₀ and a legend, in a viewBox fitted to the drawing.
+fn connect_svg(c0: &BSplineCurve, c1: &BSplineCurve, c: &Connection) -> Result<String, Error> {
+    let (az, el) = (30.0_f64.to_radians(), 25.0_f64.to_radians());
+    let right = DVec3::new(-az.sin(), az.cos(), 0.0);
+    let up = DVec3::new(-el.sin() * az.cos(), -el.sin() * az.sin(), el.cos());
+    let toward = right.cross(up); // toward the viewer
+    let scale = 150.0;
+    let project = |p: DVec3| (scale * p.dot(right), -scale * p.dot(up));
+    let dense = |curve: &BSplineCurve| -> Result<Vec<DVec3>, Error> {
+        let (a, b) = curve.domain();
+        (0..=400)
+            .map(|i| curve.point(a + (b - a) * i as f64 / 400.0))
+            .collect()
+    };
+    let (b0, b1) = (dense(c0)?, dense(c1)?);
+    let centre = b0.iter().chain(&b1).sum::<DVec3>() / (b0.len() + b1.len()) as f64;
+    let mut lo = (f64::INFINITY, f64::INFINITY);
+    let mut hi = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+    let mut polyline = |points: &[DVec3], style: &str, body: &mut String| {
+        let mut d = String::new();
+        for &p in points {
+            let (x, y) = project(p);
+            lo = (lo.0.min(x), lo.1.min(y));
+            hi = (hi.0.max(x), hi.1.max(y));
+            d += &format!("{x:.2},{y:.2} ");
+        }
+        *body += &format!("  <polyline points=\"{}\" {style}/>\n", d.trim_end());
+    };
+    let s = &c.surface;
+    let ruling = |t: f64| -> Result<[DVec3; 2], Error> { Ok([s.point(t, 0.0)?, s.point(t, 1.0)?]) };
+    // A ruling on the far side of the (convex) surface is drawn fainter.
+    let far = |g: &[DVec3; 2]| (0.5 * (g[0] + g[1]) - centre).dot(toward) < 0.0;
+    let (t0, t1) = s.domain_t();
+    let light = "stroke=\"#8fb0d6\" stroke-width=\"0.6\" fill=\"none\"";
+    let strong = "stroke=\"#2f5d9b\" stroke-width=\"0.9\" fill=\"none\"";
+    let curve = "stroke=\"#111\" stroke-width=\"1.8\" fill=\"none\"";
+    let red = "stroke=\"#d01c1c\" stroke-width=\"1.8\" fill=\"none\"";
+    let faint = |style: &str, g: &[DVec3; 2]| {
+        if far(g) {
+            format!("{style} stroke-opacity=\"0.35\"")
+        } else {
+            style.to_string()
+        }
+    };
+    let mut body = String::new();
+    for k in 0..60 {
+        let g = ruling(t0 + (t1 - t0) * k as f64 / 60.0)?;
+        polyline(&g, &faint(light, &g), &mut body);
+    }
+    for &b in &c.breakpoints {
+        let g = ruling(b)?;
+        polyline(&g, &faint(strong, &g), &mut body);
+    }
+    polyline(&b0, curve, &mut body);
+    polyline(&b1, curve, &mut body);
+    for &t in &c.cusps {
+        let g = ruling(t)?;
+        polyline(&g, &faint(red, &g), &mut body);
+    }
+    for &b in &c.breakpoints {
+        let (x, y) = project(c0.point(b)?);
+        body += &format!("  <circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"2.2\" fill=\"#2f5d9b\"/>\n");
+    }
+    for &t in &c.cusps {
+        let (x, y) = project(c0.point(t)?);
+        body += &format!(
+            "  <circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"4.5\" fill=\"none\" stroke=\"#d01c1c\" stroke-width=\"1.6\"/>\n"
+        );
+    }
+    // The legend below the drawing.
+    let margin = 16.0;
+    let (lx, mut ly) = (lo.0, hi.1 + 2.0 * margin);
+    let name = match c.continuity {
+        Smoothness::G1 => "G¹ (2, 1)",
+        Smoothness::G2 => "G² (4, 1)",
+    };
+    let mut legend = format!(
+        "  <text x=\"{lx:.2}\" y=\"{ly:.2}\" font-size=\"13\" font-weight=\"bold\">{name} connection to 1e-6: {} patches, max distance {:.1e}</text>\n",
+        c.patches(),
+        c.max_boundary_error[0].max(c.max_boundary_error[1])
+    );
+    let entries = [
+        (
+            curve,
+            "C₀: circle r = 1 in z = 0 (u = 0); C₁: ellipse 1.5 × 0.8 in z = 1 (u = 1)",
+        ),
+        (strong, "rulings at the breakpoints (• on C₀)"),
+        (light, "60 evenly spaced rulings (fainter: far side)"),
+        (
+            red,
+            "rulings at the cusps of the line of regression (○ on C₀)",
+        ),
+    ];
+    for (style, text) in entries {
+        ly += 18.0;
+        legend += &format!(
+            "  <line x1=\"{lx:.2}\" y1=\"{:.2}\" x2=\"{:.2}\" y2=\"{:.2}\" {style}/>\n  <text x=\"{:.2}\" y=\"{ly:.2}\" font-size=\"12\">{text}</text>\n",
+            ly - 4.0,
+            lx + 28.0,
+            ly - 4.0,
+            lx + 36.0
+        );
+    }
+    let width = (hi.0 - lo.0).max(500.0) + 2.0 * margin;
+    let height = ly - lo.1 + 2.0 * margin;
+    let (x0, y0) = (lo.0 - margin, lo.1 - margin);
+    Ok(format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{x0:.2} {y0:.2} {width:.2} {height:.2}\" font-family=\"sans-serif\">\n  <rect x=\"{x0:.2}\" y=\"{y0:.2}\" width=\"{width:.2}\" height=\"{height:.2}\" fill=\"white\"/>\n{body}{legend}</svg>\n"
+    ))
 }
