@@ -955,15 +955,16 @@ fn connecting(r: &mut Report) -> Result<(), Error> {
     let mut adaptive = Vec::new();
     for continuity in both {
         let options = ConnectOptions::new(continuity, 1e-6);
-        let mut best = f64::INFINITY;
-        let mut result = None;
-        for _ in 0..5 {
+        // The time of the fastest of five runs.
+        let timed = || -> Result<(Connection, f64), Error> {
             let start = std::time::Instant::now();
             let c = connect(&c0, &c1, &options)?;
-            best = best.min(start.elapsed().as_secs_f64() * 1e3);
-            result = Some(c);
+            Ok((c, start.elapsed().as_secs_f64() * 1e3))
+        };
+        let (c, mut best) = timed()?;
+        for _ in 0..4 {
+            best = best.min(timed()?.1);
         }
-        let Some(c) = result else { unreachable!() };
         println!(
             "  adaptive {continuity:?} to 1e-6: {} patches, distance to C₀ {:.2e}, to C₁ {:.2e}, angle {:.2e} rad, cusps at θ = {:?}, {best:.2} ms",
             c.patches(),
