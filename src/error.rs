@@ -828,7 +828,7 @@ impl fmt::Display for ConnectDefect {
         match *self {
             ConnectDefect::IncompatibleEnd { end, theta, phi } => write!(
                 f,
-                "the ends do not correspond: at end {end} of the trace θ = {theta}, φ = {phi} (end caps are not built)"
+                "the ends do not correspond: at end {end} of the trace θ = {theta}, φ = {phi} (without end caps)"
             ),
             ConnectDefect::ToleranceNotMet {
                 patches,

@@ -187,8 +187,8 @@ pub(super) struct Span {
 /// **Errors**: an invalid option ([`Error::InvalidArgument`]); a curve
 /// that is not planar, or degenerate ([`plane_of`]); the errors of the
 /// trace (coplanar curves, a fold, no start); open curves whose ends do
-/// not correspond ([`ConnectDefect::IncompatibleEnd`]: the end tangents do
-/// not meet; end caps are not built yet); a span that cannot be refined
+/// not correspond without [`ConnectOptions::end_caps`]
+/// ([`ConnectDefect::IncompatibleEnd`]: the end tangents do not meet); a span that cannot be refined
 /// further or a tolerance not met within `max_patches`
 /// ([`ConnectDefect::ToleranceNotMet`] with the figures reached); the
 /// interval errors of the patches in uniform mode
