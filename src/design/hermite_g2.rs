@@ -5,7 +5,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use glam::{DMat3, DVec3, DVec4};
+use glam::{DVec3, DVec4};
 
 use crate::design::join::{checked_parameters, join_patches};
 use crate::error::G2HermiteDefect;
@@ -67,27 +67,30 @@ fn pencil_plane_through(a: DVec4, b: DVec4, x: DVec4) -> Option<DVec4> {
 }
 
 /// Coordinates of `v` in the basis (e₀, e₁, e₂) of a 3-space of ℝ⁴ (least
-/// squares; the basis is normalized and checked independent by the caller).
+/// squares; the basis is normalized and checked independent by the caller),
+/// by a QR factorization (Gram–Schmidt, each step repeated once): the
+/// normal equations would square the condition number of the basis, which
+/// grows like h⁻³ for data at parameters h apart.
 fn coordinates(basis: [DVec4; 3], v: DVec4) -> Option<DVec3> {
-    let g = DMat3::from_cols_array_2d(&[
-        [
-            basis[0].dot(basis[0]),
-            basis[1].dot(basis[0]),
-            basis[2].dot(basis[0]),
-        ],
-        [
-            basis[0].dot(basis[1]),
-            basis[1].dot(basis[1]),
-            basis[2].dot(basis[1]),
-        ],
-        [
-            basis[0].dot(basis[2]),
-            basis[1].dot(basis[2]),
-            basis[2].dot(basis[2]),
-        ],
-    ]);
-    let rhs = DVec3::new(basis[0].dot(v), basis[1].dot(v), basis[2].dot(v));
-    let x = g.inverse() * rhs;
+    let mut q = [DVec4::ZERO; 3];
+    let mut r = [[0.0; 3]; 3];
+    for j in 0..3 {
+        let mut w = basis[j];
+        for _ in 0..2 {
+            for i in 0..j {
+                let c = q[i].dot(w);
+                r[i][j] += c;
+                w -= c * q[i];
+            }
+        }
+        r[j][j] = w.length();
+        q[j] = w / r[j][j];
+    }
+    let y = [q[0].dot(v), q[1].dot(v), q[2].dot(v)];
+    let x2 = y[2] / r[2][2];
+    let x1 = (y[1] - r[1][2] * x2) / r[1][1];
+    let x0 = (y[0] - r[0][1] * x1 - r[0][2] * x2) / r[0][0];
+    let x = DVec3::new(x0, x1, x2);
     x.is_finite().then_some(x)
 }
 
@@ -446,6 +449,23 @@ mod tests {
                 assert!((v.x.hypot(v.y) - v.z.abs()).abs() < 1e-14, "{v}");
                 assert!(v.w.abs() < 1e-15);
             }
+        }
+    }
+
+    #[test]
+    fn a_short_segment_is_reproduced() {
+        // Data 0.01 apart: the basis (τ̂, B₁, B₂) is ill-conditioned
+        // (≈ h⁻³), which the normal equations squared.
+        let u = cubic();
+        let s = u.segment(0.3, 0.31).unwrap();
+        let c = hermite_g2_cubic(&cone(&u, 0.3), &cone(&u, 0.31)).unwrap();
+        let scale = s
+            .control_vectors()
+            .iter()
+            .map(|v| v.length())
+            .fold(0.0, f64::max);
+        for (a, b) in c.control_vectors().iter().zip(s.control_vectors()) {
+            assert!((*a - *b).length() < 1e-9 * scale, "{a} {b}");
         }
     }
 }
