@@ -287,3 +287,45 @@ proptest! {
         prop_assert!(c.surface.is_developable(1e-9).unwrap());
     }
 }
+
+/// Circle r = 1 (z = 0) to ellipse 1.5 × 0.8 (z = 1), G²: at every
+/// interior breakpoint the neighbouring (4, 1) spans have the same tangent
+/// plane along the shared generator (`contact_along`, kink ≤ 1e-9 rad) and
+/// second-order contact, compared on the tangent-plane jets (U, U′, U″)
+/// computed from each span's boundary rows alone (U = A ∧ A′ ∧ B): the
+/// same plane, generator, point of regression and shape invariant K
+/// (scale-free, relative to the jets' conditioning, see
+/// `hermite_g2::joint_gaps`); the surface is closed (first and last
+/// generators coincide as lines) and the breakpoints are its distinct
+/// t-knots.
+#[test]
+fn circle_to_ellipse_g2_joins_are_second_order() {
+    use super::hermite_g2::joint_gaps;
+    let (c0, c1) = (horizontal(1.0, 1.0, 0.0), horizontal(1.5, 0.8, 1.0));
+    let c = connect(&c0, &c1, &ConnectOptions::new(Smoothness::G2, 1e-6)).unwrap();
+    assert_eq!(c.surface.degrees(), (4, 1));
+    let knots: Vec<f64> = c.surface.knots_t().distinct().iter().map(|k| k.0).collect();
+    assert_eq!(c.breakpoints, knots);
+    assert!(c.patches() >= 4);
+    let (gap, angle, conditioning) = joint_gaps(&c.surface).unwrap();
+    assert!(angle <= 1e-9, "kink {angle:e}");
+    assert!(
+        gap.max() <= 1e-12 / conditioning,
+        "{gap:?}, conditioning {conditioning:e}"
+    );
+    // Closed: the generators at both ends are one line.
+    assert!(c.closed);
+    let (a, b) = c.surface.domain_t();
+    let first = Line::from_points(
+        point(c.surface.eval_homogeneous(a, 0.0).unwrap()),
+        point(c.surface.eval_homogeneous(a, 1.0).unwrap()),
+    )
+    .unwrap();
+    for u in [0.0, 1.0] {
+        let x = c.surface.eval_homogeneous(b, u).unwrap();
+        assert!(
+            line_point_incidence(first, x) <= 1e-12,
+            "S({b}, {u}) off the first generator"
+        );
+    }
+}

@@ -8,6 +8,8 @@
 //!   through two conics (§5, eq. 14–16);
 //! * `envelope`: the developable connecting two curves, traced (§6);
 //! * `envelope_jet`: its second-order data, cusps and convex start (§6);
+//! * `hermite_g2`: second-order Hermite interpolation by class-3 dual
+//!   cubics, the (4, 1) G² B-spline (§6);
 //! * `free`: the developables duality gives for free (§2).
 
 mod class3;
@@ -17,6 +19,7 @@ mod envelope;
 mod envelope_jet;
 mod free;
 mod hermite;
+mod hermite_g2;
 mod reduce;
 mod trim;
 
