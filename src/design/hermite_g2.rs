@@ -5,7 +5,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use glam::DVec4;
+use glam::{DVec3, DVec4};
 
 use crate::design::join::{checked_parameters, join_patches};
 use crate::error::G2HermiteDefect;
@@ -57,10 +57,11 @@ fn rescale_factor(v: &[DVec4]) -> f64 {
 }
 
 /// The scale-free incidence |(b·x)a − (a·x)b| (a, b orthonormal, x unit)
-/// at or below which a point counts as lying on the line: only exact
-/// degeneracy (near a cusp of the line of regression the other end's point
-/// is legitimately within O(h³) of the generator, so no larger threshold).
-const PENCIL_TOLERANCE: f64 = 1e-15;
+/// at or below which a point counts as lying on the line (1e-12): near a
+/// cusp of the line of regression the other end's point lies legitimately
+/// within O(h³) of the generator, so spans shorter than about 1e-4 of a
+/// turn next to a cusp are refused rather than built from rounding.
+const PENCIL_TOLERANCE: f64 = DEPENDENCE_TOLERANCE;
 
 /// The plane of the pencil spanned by `a` and `b` (a line) through the
 /// point `x`, normalized; `None` when x lies on the line.
@@ -105,11 +106,11 @@ fn pencil_plane_through(a: DVec4, b: DVec4, x: DVec4) -> Option<DVec4> {
 /// likewise from Γ₁),
 /// a unique real solution. This is the counting of a rational cubic in
 /// P³: 14 degrees of freedom, 7 conditions of second-order contact at each
-/// end. The coordinates b and c are read with dual points (Y in τ off g,
-/// X on g: U′·Y = b·(B₁·Y), U″·X = c·(B₂·X)) rather than by solving in the
-/// basis (τ, B₁, B₂), which becomes nearly dependent (volume ∝ h³) on a
-/// short span: measured on the circle–ellipse connection, this took the
-/// error of a span of 1/400 of the curve from 1e-8 to 8e-15.
+/// end. The coordinates b and c come from a QR factorization of the basis
+/// (τ, B₁, B₂), which becomes nearly dependent (volume ∝ h³) on a short
+/// span: the normal equations squared that condition and lost up to 6e-3
+/// relative on spans 0.01 long; measured on the circle–ellipse connection,
+/// the error of a span of 1/400 of the curve went from 1e-8 to 1e-14.
 ///
 /// **Conical data.** When R₀ = R₁ (sine of the angle between their unit
 /// vectors ≤ 1e-9) the generators meet at R and B₁ = g₀ ∨ R₁ is undefined:
@@ -121,10 +122,10 @@ fn pencil_plane_through(a: DVec4, b: DVec4, x: DVec4) -> Option<DVec4> {
 /// Errors ([`Error::G2Hermite`]): a cone of degree < 2, a cone whose
 /// start jet spans no point of regression (τ, τ′, τ″ through one line:
 /// scale-free dependence ≤ [`DEPENDENCE_TOLERANCE`]), an end's point of
-/// regression exactly on the other end's generator for non-conical data
-/// (scale-free incidence ≤ 1e-15: only exact degeneracy, since near a cusp
-/// of the line of regression the offset is legitimately O(h³)), dependent
-/// planes at an end (|B₁·Y|, |B₂·X| ≤ 1e-24), a vanishing or non-finite
+/// regression on the other end's generator for non-conical data
+/// (scale-free incidence ≤ [`DEPENDENCE_TOLERANCE`]; near a cusp of the
+/// line of regression the offset is legitimately O(h³)), dependent
+/// planes at an end (the product of the QR heights ≤ 1e-24), a vanishing or non-finite
 /// shape invariant, and invariants of opposite signs for conical data.
 ///
 /// ```
@@ -315,31 +316,52 @@ fn solve_weights(j0: &Jet, j1: &Jet, b1: DVec4, b2: DVec4) -> Result<DualBezier,
 fn shape(j: &Jet, b1: DVec4, b2: DVec4, end: usize) -> Result<f64, Error> {
     let [u, d1, d2] = j.planes;
     let tau = u / u.length();
-    // Dual points: Y ⊥ τ (in the plane τ, off g), X ⊥ τ, U′ (on g): then
-    // U′·Y = b·(B₁·Y) and U″·X = c·(B₂·X), without solving in the nearly
-    // dependent basis (τ, B₁, B₂) of a short span.
-    let y = d1 - d1.dot(tau) * tau;
-    let y = y / y.length();
-    let x = {
-        let r = d2 - d2.dot(tau) * tau - d2.dot(y) * y;
-        r / r.length()
-    };
-    let (by, bx) = (b1.dot(y), b2.dot(x));
-    let volume = by.abs().min(bx.abs());
+    let bad = |value| Error::G2Hermite(G2HermiteDefect::Shape { end, value });
+    let (r, x1) = coordinates([tau, b1, b2], d1).ok_or(bad(f64::NAN))?;
+    let (_, x2) = coordinates([tau, b1, b2], d2).ok_or(bad(f64::NAN))?;
+    // The basis's own conditioning: the diagonal of R (the heights of B₁
+    // over τ and of B₂ over both), ∝ h and h² for data h apart.
+    let volume = r[0] * r[1] * r[2];
     if !(volume > DEPENDENCE_TOLERANCE * DEPENDENCE_TOLERANCE) {
         return Err(Error::G2Hermite(G2HermiteDefect::DependentPlanes {
             end,
             volume,
         }));
     }
-    let b = d1.dot(y) / by;
-    let c = d2.dot(x) / bx;
-    // a = ‖U‖ in the unit basis (U = ‖U‖·τ̂).
-    let k = u.length() * c / (b * b);
+    // a = ‖U‖ (U = ‖U‖·τ̂), b = x1.y, c = x2.z.
+    let k = u.length() * x2.z / (x1.y * x1.y);
     if !k.is_finite() || k == 0.0 {
-        return Err(Error::G2Hermite(G2HermiteDefect::Shape { end, value: k }));
+        return Err(bad(k));
     }
     Ok(k)
+}
+
+/// Coordinates of `v` in the basis (e₀, e₁, e₂) of a 3-space of ℝ⁴ (least
+/// squares; unit basis vectors) by a QR factorization (Gram–Schmidt, each
+/// step repeated once), with the diagonal of R: the normal equations would
+/// square the condition number of the basis, which grows like h⁻³ for data
+/// h apart.
+fn coordinates(basis: [DVec4; 3], v: DVec4) -> Option<([f64; 3], DVec3)> {
+    let mut q = [DVec4::ZERO; 3];
+    let mut r = [[0.0; 3]; 3];
+    for j in 0..3 {
+        let mut w = basis[j];
+        for _ in 0..2 {
+            for i in 0..j {
+                let c = q[i].dot(w);
+                r[i][j] += c;
+                w -= c * q[i];
+            }
+        }
+        r[j][j] = w.length();
+        q[j] = w / r[j][j];
+    }
+    let y = [q[0].dot(v), q[1].dot(v), q[2].dot(v)];
+    let x2 = y[2] / r[2][2];
+    let x1 = (y[1] - r[1][2] * x2) / r[1][1];
+    let x0 = (y[0] - r[0][1] * x1 - r[0][2] * x2) / r[0][0];
+    let x = DVec3::new(x0, x1, x2);
+    x.is_finite().then_some(([r[0][0], r[1][1], r[2][2]], x))
 }
 
 /// The G² developable of degree (4, 1) through the second-order geometric
@@ -471,6 +493,23 @@ mod tests {
                 assert!((v.x.hypot(v.y) - v.z.abs()).abs() < 1e-14, "{v}");
                 assert!(v.w.abs() < 1e-15);
             }
+        }
+    }
+
+    #[test]
+    fn a_short_segment_is_reproduced() {
+        // Data 0.01 apart: the basis (τ̂, B₁, B₂) is ill-conditioned
+        // (≈ h⁻³), which the normal equations squared.
+        let u = cubic();
+        let s = u.segment(0.3, 0.31).unwrap();
+        let c = hermite_g2_cubic(&cone(&u, 0.3), &cone(&u, 0.31)).unwrap();
+        let scale = s
+            .control_vectors()
+            .iter()
+            .map(|v| v.length())
+            .fold(0.0, f64::max);
+        for (a, b) in c.control_vectors().iter().zip(s.control_vectors()) {
+            assert!((*a - *b).length() < 1e-9 * scale, "{a} {b}");
         }
     }
 }
