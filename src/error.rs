@@ -756,6 +756,14 @@ pub enum G2HermiteDefect {
         /// The scale-free volume of the three normalized planes.
         volume: f64,
     },
+    /// The cubics on both sides of a joint leave the shared generator on
+    /// the same side: second-order contact, but the surface folds back
+    /// there (the shape invariant does not see the sense).
+    Fold {
+        /// The cosine between the two cubics' derivatives off the tangent
+        /// plane at the joint (≤ 0).
+        cosine: f64,
+    },
     /// The shape invariant K = a·c/b² at an end vanishes or is not finite.
     Shape {
         /// Which end.
@@ -782,6 +790,10 @@ impl fmt::Display for G2HermiteDefect {
             G2HermiteDefect::DependentPlanes { end, volume } => write!(
                 f,
                 "dependent control planes at end {end} (volume {volume:e})"
+            ),
+            G2HermiteDefect::Fold { cosine } => write!(
+                f,
+                "the neighbouring cubics fold back at the joint (cosine {cosine:e})"
             ),
             G2HermiteDefect::Shape { end, value } => {
                 write!(

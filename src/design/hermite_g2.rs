@@ -388,7 +388,9 @@ fn coordinates(basis: [DVec4; 3], v: DVec4) -> Option<([f64; 3], DVec3)> {
 /// **Errors**: [`Error::TooFew`] for N < 2; the parameter errors of
 /// [`hermite_g1`](crate::hermite_g1); [`Error::HermiteInterval`] with the
 /// interval's index and the error of [`hermite_g2_cubic`] or of the
-/// conversion as its cause (no solution; the patch through infinity
+/// conversion as its cause (no solution; a fold at the joint where interval
+/// k starts — the cubics on both sides leave the shared generator on the
+/// same side, [`G2HermiteDefect::Fold`]; the patch through infinity
 /// ([`Error::PatchAtInfinity`]), a cuspidal edge between α and β
 /// ([`Error::CuspidalEdge`]), a reference plane through a generator).
 ///
@@ -430,17 +432,36 @@ pub fn hermite_g2(
         });
     }
     let ts = checked_parameters(params, n)?;
-    let patches = cones
+    let interval = |k: usize| {
+        move |e: Error| Error::HermiteInterval {
+            index: k,
+            cause: Box::new(e),
+        }
+    };
+    let cubics = cones
         .windows(2)
         .enumerate()
-        .map(|(k, pair)| {
-            hermite_g2_cubic(&pair[0], &pair[1])
-                .and_then(|c| c.to_tensor_product(alpha, beta))
-                .map_err(|e| Error::HermiteInterval {
-                    index: k,
-                    cause: Box::new(e),
-                })
-        })
+        .map(|(k, pair)| hermite_g2_cubic(&pair[0], &pair[1]).map_err(interval(k)))
+        .collect::<Result<Vec<_>, Error>>()?;
+    // A fold: the cubics on both sides of a joint leave it along the same
+    // side of the generator (second-order contact, but the surface turns
+    // back; the shape invariant cannot see the sense).
+    for (k, pair) in cubics.windows(2).enumerate() {
+        let (l, r) = (pair[0].control_vectors(), pair[1].control_vectors());
+        let tau = l[3] / l[3].length();
+        let out = |v: DVec4| v - v.dot(tau) * tau;
+        let (a, b) = (out(l[3] - l[2]), out(r[1] - r[0]));
+        let cosine = a.dot(b) / (a.length() * b.length());
+        if !(cosine > 0.0) {
+            return Err(interval(k + 1)(Error::G2Hermite(G2HermiteDefect::Fold {
+                cosine,
+            })));
+        }
+    }
+    let patches = cubics
+        .iter()
+        .enumerate()
+        .map(|(k, c)| c.to_tensor_product(alpha, beta).map_err(interval(k)))
         .collect::<Result<Vec<_>, Error>>()?;
     join_patches(&patches, &ts)
 }
@@ -511,5 +532,23 @@ mod tests {
         for (a, b) in c.control_vectors().iter().zip(s.control_vectors()) {
             assert!((*a - *b).length() < 1e-9 * scale, "{a} {b}");
         }
+    }
+
+    #[test]
+    fn data_that_turn_back_are_a_fold() {
+        // Data at t = 0, 0.5, 0.25 of one dual cubic: the second interval
+        // runs back over the first, so the joint at 0.5 folds.
+        let u = cubic();
+        let cones = [cone(&u, 0.0), cone(&u, 0.5), cone(&u, 0.25)];
+        let beta = crate::Plane::from_equation(0.0, 0.0, 1.0, -0.5).unwrap();
+        let e = hermite_g2(crate::Plane::XY, beta, &cones, None).unwrap_err();
+        assert!(
+            matches!(&e, Error::HermiteInterval { index: 1, cause }
+                if matches!(**cause, Error::G2Hermite(G2HermiteDefect::Fold { cosine }) if cosine < -0.99)),
+            "{e}"
+        );
+        // In order, the same data join.
+        let cones = [cone(&u, 0.0), cone(&u, 0.25), cone(&u, 0.5)];
+        assert!(hermite_g2(crate::Plane::XY, beta, &cones, None).is_ok());
     }
 }
