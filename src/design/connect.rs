@@ -4,7 +4,7 @@
 //!
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
-use glam::DVec3;
+use glam::{DVec3, DVec4};
 
 use crate::design::cap::{CapSource, CurveEnd, EndCap};
 use crate::design::hermite_g2::conic_weight;
@@ -798,7 +798,7 @@ impl Context<'_> {
         for (j, d) in dist.iter().enumerate() {
             out[j] = refine_max(d, |s| self.sample_row(&rows, s, range, j))?;
         }
-        let angle = refine_max(&ang, |s| Ok(self.sample(&rows, s, range)?.1))?;
+        let angle = refine_max(&ang, |s| self.sample_angle(&rows, s, range))?;
         Ok((out, angle))
     }
 
@@ -840,6 +840,24 @@ impl Context<'_> {
         let exact = self.env.at(th)?.tangent_plane.homogeneous();
         let angle = angle_between(n, exact.truncate());
         Ok(([d0.max(e0), d1.max(e1)], angle))
+    }
+
+    /// The angle of [`Context::sample`] alone.
+    fn sample_angle(
+        &self,
+        rows: &[BSplineCurve; 2],
+        s: f64,
+        (a, b, _, _): (f64, f64, f64, f64),
+    ) -> Result<f64, Error> {
+        let x0 = rows[0].point(s)?;
+        let (th, _) = foot(self.c0, x0, a + s * (b - a), a.min(b), a.max(b), false)?;
+        let [_, r0, ..] = rows[0].cartesian_derivatives(s)?;
+        let [x1, r1, ..] = rows[1].cartesian_derivatives(s)?;
+        let g = x1 - x0;
+        let (n0, n1) = (r0.cross(g), r1.cross(g));
+        let n = if n0.length() >= n1.length() { n0 } else { n1 };
+        let exact = self.env.at(th)?.tangent_plane.homogeneous();
+        Ok(angle_between(n, exact.truncate()))
     }
 
     /// The distance of [`Context::sample`] for one row only.
@@ -888,9 +906,10 @@ pub(super) fn angle_between(a: DVec3, b: DVec3) -> f64 {
 }
 
 /// Golden-section iterations per bracket of [`refine_max`]: the bracket of
-/// width 2/n shrinks to 0.618¹⁶ ≈ 5e-4 of it, so the peak value is found to
-/// about 1e-7 of its size (the error is quadratic in the position).
-const GOLDEN_ITERATIONS: usize = 16;
+/// width 2/n shrinks to 0.618⁸ ≈ 2 % of it, then a parabola through the
+/// last three points gives the peak (exact for a quadratic peak; the value
+/// is never taken below the evaluated ones).
+const GOLDEN_ITERATIONS: usize = 8;
 
 /// The largest of the samples `v` (at s = k/n) refined by golden-section
 /// search in the brackets [s_{k−1}, s_{k+1}] of the largest interior local
@@ -925,6 +944,22 @@ pub(super) fn refine_max(v: &[f64], at: impl Fn(f64) -> Result<f64, Error>) -> R
             }
         }
         best = best.max(f1).max(f2);
+        // Parabolic step through (lo or hi side), x1, x2 and the better end.
+        let (xa, xb) = (x1.min(x2), x1.max(x2));
+        let (fa, fb) = if x1 <= x2 { (f1, f2) } else { (f2, f1) };
+        let xc = if fa >= fb { lo } else { hi };
+        let fc = at(xc)?;
+        let (p, q, r) = ((xa, fa), (xb, fb), (xc, fc));
+        let den = (q.0 - p.0) * (q.0 - r.0) * (r.0 - p.0);
+        if den != 0.0 {
+            let num = (q.0 - p.0).powi(2) * (q.1 - r.1) - (q.0 - r.0).powi(2) * (q.1 - p.1);
+            let den2 = (q.0 - p.0) * (q.1 - r.1) - (q.0 - r.0) * (q.1 - p.1);
+            if den2 != 0.0 {
+                let vertex = (q.0 - 0.5 * num / den2).clamp(lo, hi);
+                best = best.max(at(vertex)?);
+            }
+        }
+        best = best.max(fc);
     }
     Ok(best)
 }
@@ -955,21 +990,42 @@ pub(super) fn foot<C: PointCurve>(
         }
     };
     let mut t = guess.clamp(lo, hi);
-    let mut best = (t, (curve.point(wrap(t))? - x).length());
+    let mut best = (t, f64::INFINITY);
+    let mut h = [DVec4::ZERO; 3];
     for _ in 0..16 {
-        let [p, d, dd, _] = curve.cartesian_derivatives(wrap(t))?;
+        curve.derivatives_into(wrap(t), &mut h)?;
+        // Point, first and second derivative by the quotient rule.
+        let w = h[0].w;
+        let p = h[0].truncate() / w;
+        let d = (h[1].truncate() - h[1].w * p) / w;
+        let dd = (h[2].truncate() - 2.0 * h[1].w * d - h[2].w * p) / w;
         let r = p - x;
+        let dist = r.length();
+        if !dist.is_finite() {
+            return Err(Error::Degenerate {
+                what: crate::Undefined::FinitePoint,
+                t: wrap(t),
+                u: None,
+            });
+        }
+        // Any curve point bounds the distance from above.
+        if dist < best.1 {
+            best = (t, dist);
+        }
         let f = r.dot(d);
         let fp = d.dot(d) + r.dot(dd);
         if !(fp > 0.0) {
             break;
         }
         let next = (t - f / fp).clamp(lo, hi);
-        let dist = (curve.point(wrap(next))? - x).length();
-        if dist < best.1 {
-            best = (next, dist);
-        }
-        if (next - t).abs() <= 1e-15 * (e - s) {
+        if (next - t).abs() <= 1e-9 * (e - s) {
+            // Newton converges quadratically: the next iterate is the foot
+            // to ~1e-18 of the range; its distance, not t's (which is off
+            // by |C′|·|Δt|), is the one to keep.
+            let dist = (curve.point(wrap(next))? - x).length();
+            if dist < best.1 {
+                best = (next, dist);
+            }
             break;
         }
         t = next;
