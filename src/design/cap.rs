@@ -10,8 +10,8 @@ use glam::{DVec3, DVec4};
 use crate::design::connect::{Smoothness, Span, SpanSource, angle_between, foot, refine_max};
 use crate::design::hermite_g2::conic_weight;
 use crate::{
-    BSplineCurve, DualBezier, Error, Plane, Point, PointCurve, RationalCurve, RationalSurface,
-    ToTensorProduct, hermite_g2_cubic,
+    BSplineCurve, Conversion, DualBezier, Error, Plane, Point, PointCurve, RationalCurve,
+    RationalSurface, ToTensorProduct, hermite_g2_cubic,
 };
 
 /// Which end of C₀ a cap continues.
@@ -137,14 +137,28 @@ impl SpanSource for CapSource<'_> {
 
     fn patch(&self, a: f64, b: f64) -> Result<RationalSurface, Error> {
         let (ca, cb) = (self.cone(a)?, self.cone(b)?);
+        // The cone's vertex (its line of regression) is the cap's boundary
+        // row in α or β: on the edge of the patch, not inside it, but the
+        // cuspidal-edge test cannot tell at the rounding floor.
+        let conversion = Conversion {
+            allow_cuspidal_edge: true,
+            ..Conversion::default()
+        };
+        let (alpha, beta) = (self.alpha, self.beta);
         match self.continuity {
-            Smoothness::G2 => hermite_g2_cubic(&ca, &cb)?.to_tensor_product(self.alpha, self.beta),
+            Smoothness::G2 => {
+                hermite_g2_cubic(&ca, &cb)?.to_tensor_product_with(alpha, beta, &conversion)
+            }
             Smoothness::G1 => {
                 let (m, w) = conic_weight(&ca, &cb)?.ok_or(Error::G2Hermite(
                     crate::G2HermiteDefect::RegressionOnGenerator { end: 0 },
                 ))?;
                 let (t0, t1) = (ca.control_vectors()[0], cb.control_vectors()[0]);
-                DualBezier::new(vec![t0, w * m, t1])?.to_tensor_product(self.alpha, self.beta)
+                DualBezier::new(vec![t0, w * m, t1])?.to_tensor_product_with(
+                    alpha,
+                    beta,
+                    &conversion,
+                )
             }
         }
     }

@@ -533,13 +533,26 @@ fn check_ends(
     Ok(gaps)
 }
 
-/// Domain ends, the distinct knots of C₀ and the cusps, without near
-/// duplicates (1e-9 of the range).
+/// Distance, relative to the θ-range, within which a cusp is represented by
+/// a knot of C₀ (or a domain end) instead of a breakpoint of its own: two
+/// breakpoints that close make a span whose patch is built from nearly
+/// equal data (no conic segment, rounding-level developability).
+const CUSP_SNAP: f64 = 1e-4;
+
+/// Domain ends, the distinct knots of C₀, and the cusps not within
+/// [`CUSP_SNAP`] of those, without near duplicates (1e-9 of the range).
 fn initial_breakpoints(c0: &BSplineCurve, cusps: &[f64], ts: f64, te: f64) -> Vec<f64> {
     let mut v: Vec<f64> = vec![ts, te];
     v.extend(c0.knot_vector().distinct().into_iter().map(|(k, _)| k));
-    v.extend_from_slice(cusps);
     v.retain(|&t| t >= ts && t <= te);
+    let snap = CUSP_SNAP * (te - ts);
+    let fixed = v.clone();
+    v.extend(
+        cusps
+            .iter()
+            .copied()
+            .filter(|&c| fixed.iter().all(|&k| (k - c).abs() > snap)),
+    );
     v.sort_by(f64::total_cmp);
     let eps = 1e-9 * (te - ts);
     let mut out: Vec<f64> = Vec::with_capacity(v.len());
@@ -592,7 +605,8 @@ fn refine<S: SpanSource>(
     let mut done: Vec<Span> = Vec::new();
     let (ts, te) = (initial[0], initial[initial.len() - 1]);
     let eps = 1e-9 * (te - ts);
-    let at_cusp = |t: f64| cusps.iter().any(|&c| (c - t).abs() <= eps);
+    let snap = CUSP_SNAP * (te - ts);
+    let at_cusp = |t: f64| cusps.iter().any(|&c| (c - t).abs() <= snap);
     while let Some((a, b)) = pending.pop() {
         let count = done.len() + pending.len() + 1;
         let patch = ctx.patch(a, b);
@@ -837,9 +851,21 @@ impl Context<'_> {
             let (n0, n1) = (r0.cross(g), r1.cross(g));
             if n0.length() >= n1.length() { n0 } else { n1 }
         };
-        let exact = self.env.at(th)?.tangent_plane.homogeneous();
+        let exact = self.exact_plane(th)?;
         let angle = angle_between(n, exact.truncate());
         Ok(([d0.max(e0), d1.max(e1)], angle))
+    }
+
+    /// The exact envelope's tangent plane at C₀'s parameter θ, θ clamped to
+    /// the traced range (a foot point may lie a rounding beyond a span that
+    /// ends where the trace does).
+    fn exact_plane(&self, theta: f64) -> Result<DVec4, Error> {
+        let (ts, te) = self.env.theta_range();
+        Ok(self
+            .env
+            .at(theta.clamp(ts, te))?
+            .tangent_plane
+            .homogeneous())
     }
 
     /// The angle of [`Context::sample`] alone.
@@ -856,7 +882,7 @@ impl Context<'_> {
         let g = x1 - x0;
         let (n0, n1) = (r0.cross(g), r1.cross(g));
         let n = if n0.length() >= n1.length() { n0 } else { n1 };
-        let exact = self.env.at(th)?.tangent_plane.homogeneous();
+        let exact = self.exact_plane(th)?;
         Ok(angle_between(n, exact.truncate()))
     }
 

@@ -255,9 +255,14 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
             }
         }
         let (start, end) = self.theta_range();
+        // Values at the floor count as 0: a cone's R′ is parallel to R
+        // (R = ρ(θ)·V), so the function is rounding there, of either sign.
         let values: Vec<f64> = grid
             .iter()
-            .map(|&t| Ok(self.jet(t)?.cusp))
+            .map(|&t| {
+                let c = self.jet(t)?.cusp;
+                Ok(if c.abs() <= STATIONARY_FLOOR { 0.0 } else { c })
+            })
             .collect::<Result<_, Error>>()?;
         if values.iter().all(|c| c.abs() <= STATIONARY_FLOOR) {
             return Ok(Vec::new());

@@ -24,12 +24,12 @@ fn sampled_errors(c: &Connection, c0: &BSplineCurve, c1: &BSplineCurve) -> [f64;
         let (s, e) = curve.domain();
         let fine: Vec<(f64, DVec3)> = (0..=2000)
             .map(|k| {
-                let t = s + (e - s) * k as f64 / 2000.0;
+                let t = (s + (e - s) * k as f64 / 2000.0).min(e);
                 (t, curve.point(t).unwrap())
             })
             .collect();
         for k in 0..=400 {
-            let t = a + (b - a) * k as f64 / 400.0;
+            let t = (a + (b - a) * k as f64 / 400.0).min(b);
             let x = c.surface.point(t, j as f64).unwrap();
             let i = (0..fine.len())
                 .min_by(|&p, &q| {
@@ -277,15 +277,18 @@ fn bad_input_is_named() {
 proptest! {
     #![proptest_config(config(CASES / 16))]
 
-    /// Random convex closed curves in parallel planes: the reported errors
-    /// bound the independently sampled ones and meet the tolerance.
+    /// Random convex closed curves in parallel or tilted planes: the
+    /// reported errors bound the independently sampled ones and meet the
+    /// tolerance.
     #[test]
     fn random_ellipse_pairs_connect_within_the_reported_error(
         a0 in 0.6..1.6f64, b0 in 0.6..1.6f64, a1 in 0.6..1.6f64, b1 in 0.6..1.6f64,
         dx in -0.2..0.2f64, dy in -0.2..0.2f64, h in 0.5..2.0f64, g2 in any::<bool>(),
+        tilt in prop_oneof![Just(0.0), -0.4..0.4f64],
     ) {
         let c0 = horizontal(a0, b0, 0.0);
-        let c1 = ellipse(a1, b1, DVec3::new(dx, dy, h), DVec3::X, DVec3::Y);
+        let ey = DVec3::new(0.0, tilt.cos(), tilt.sin());
+        let c1 = ellipse(a1, b1, DVec3::new(dx, dy, h), DVec3::X, ey);
         let continuity = if g2 { Smoothness::G2 } else { Smoothness::G1 };
         let c = match connect(&c0, &c1, &ConnectOptions::new(continuity, 1e-5)) {
             Ok(c) => c,
@@ -404,5 +407,37 @@ fn circle_to_ellipse_g2_joins_are_second_order() {
             line_point_incidence(first, x) <= 1e-12,
             "S({b}, {u}) off the first generator"
         );
+    }
+}
+
+proptest! {
+    #![proptest_config(config(CASES / 16))]
+
+    /// Random open arcs of two coaxial circles (a cone), C₁ starting no later
+    /// than C₀ and either ending first: caps appear exactly where the ends do
+    /// not correspond, at the right ends, and the whole surface stays within
+    /// the reported error of both curves.
+    #[test]
+    fn random_open_arcs_get_caps_where_needed(
+        r1 in 0.5..2.5f64, h in 0.5..2.0f64, a1 in 0.0..0.5f64,
+        b0 in 1.5..3.5f64, b1 in 1.5..3.5f64, g2 in any::<bool>(),
+    ) {
+        use developable::CurveEnd;
+        prop_assume!((r1 - 1.0).abs() > 0.1 && (b0 - b1).abs() > 0.05 && a1 < 0.45);
+        let (c0, c1) = (arc(1.0, 0.0, 0.5, b0), arc(r1, h, a1, b1));
+        let mut o = ConnectOptions::new(if g2 { Smoothness::G2 } else { Smoothness::G1 }, 1e-7);
+        o.end_caps = true;
+        let c = connect(&c0, &c1, &o).map_err(|e| TestCaseError::fail(format!("{e}")))?;
+        let ats: Vec<(CurveEnd, usize)> = c.caps.iter().map(|k| (k.at, k.vertex_on)).collect();
+        let end = (CurveEnd::End, if b1 < b0 { 1 } else { 0 });
+        prop_assert_eq!(ats, vec![(CurveEnd::Start, 0), end]);
+        let sampled = sampled_errors(&c, &c0, &c1);
+        for j in 0..2 {
+            prop_assert!(c.max_boundary_error[j] <= 1e-7);
+            // 1e-12: the rounding floor of the two measurements (cones come
+            // out exact, and both then measure noise of ~1e-13).
+            prop_assert!(sampled[j] <= c.max_boundary_error[j] * (1.0 + 1e-3) + 1e-12, "{:?} {:?}", sampled, c.max_boundary_error);
+        }
+        prop_assert!(c.surface.is_developable(1e-9).unwrap());
     }
 }
