@@ -441,3 +441,76 @@ proptest! {
         prop_assert!(c.surface.is_developable(1e-9).unwrap());
     }
 }
+
+/// The circle–ellipse case restricted to θ ∈ [0.3, 0.7] (between two cusps)
+/// with the ellipse cut where the envelope pairs those ends: open curves
+/// whose ends correspond.
+fn cusp_free_pair() -> (BSplineCurve, BSplineCurve) {
+    let (c0, c1) = (horizontal(1.0, 1.0, 0.0), horizontal(1.5, 0.8, 1.0));
+    let env = Envelope::trace_convex(&c0, &c1, developable::TraceOptions::default()).unwrap();
+    let (p0, p1) = (env.phi(0.3).unwrap(), env.phi(0.7).unwrap());
+    (c0.segment(0.3, 0.7).unwrap(), c1.segment(p0, p1).unwrap())
+}
+
+#[test]
+fn away_from_cusps_errors_fall_at_the_expected_order() {
+    let (c0, c1) = cusp_free_pair();
+    let run = |continuity, n| {
+        let mut o = ConnectOptions::new(continuity, 1.0);
+        o.patches = Some(n);
+        // The pair's ends correspond: start the trace there.
+        o.start = Some((c0.domain().0, c1.domain().0));
+        let c = connect(&c0, &c1, &o).unwrap();
+        assert!(c.cusps.is_empty() && c.caps.is_empty(), "{:?}", c.cusps);
+        c.max_boundary_error[0].max(c.max_boundary_error[1])
+    };
+    // Orders 4 (G¹) and 6 (G²) asymptotically: from 4 to 8 spans the error
+    // must fall by more than 2³ and 2⁵ (order above 3 and 5; measured 3.8
+    // and 5.6).
+    let (g1, g1h) = (run(Smoothness::G1, 4), run(Smoothness::G1, 8));
+    assert!(g1 / g1h > 8.0, "G1: {g1:e} → {g1h:e}");
+    let (g2, g2h) = (run(Smoothness::G2, 4), run(Smoothness::G2, 8));
+    assert!(g2 / g2h > 32.0, "G2: {g2:e} → {g2h:e}");
+}
+
+#[test]
+fn either_curve_may_run_either_way() {
+    let (c0, c1) = (horizontal(1.0, 1.0, 0.0), horizontal(1.5, 0.8, 1.0));
+    let forward = connect(&c0, &c1, &ConnectOptions::new(Smoothness::G2, 1e-6)).unwrap();
+    for (a, b) in [
+        (c0.reversed(), c1.clone()),
+        (c0.clone(), c1.reversed()),
+        (c0.reversed(), c1.reversed()),
+    ] {
+        let c = connect(&a, &b, &ConnectOptions::new(Smoothness::G2, 1e-6)).unwrap();
+        assert!(c.closed && c.max_boundary_error[0].max(c.max_boundary_error[1]) <= 1e-6);
+        assert_eq!(c.cusps.len(), 4);
+        let sampled = sampled_errors(&c, &a, &b);
+        assert!(
+            sampled[0].max(sampled[1]) <= 1e-6 * (1.0 + 1e-3),
+            "{sampled:?}"
+        );
+        // The same surface: the generator through C₀'s point (1, 0, 0) ends
+        // at the ellipse's (1.5, 0, 1) both ways.
+        let t = if a.point(0.0).unwrap().distance(DVec3::X) < 1e-12 {
+            0.0
+        } else {
+            4.0
+        };
+        assert!(
+            c.surface
+                .point(t, 1.0)
+                .unwrap()
+                .distance(DVec3::new(1.5, 0.0, 1.0))
+                < 1e-12
+        );
+    }
+    assert!(
+        forward
+            .surface
+            .point(0.0, 1.0)
+            .unwrap()
+            .distance(DVec3::new(1.5, 0.0, 1.0))
+            < 1e-12
+    );
+}
