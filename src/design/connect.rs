@@ -278,7 +278,7 @@ pub fn connect(
         for (k, _) in source.curve.knot_vector().distinct() {
             if k > sa && k < sb {
                 let t = source.t0 + (k - source.s0) / source.sigma;
-                if t > lo + 1e-9 * (hi - lo) && t < hi - 1e-9 * (hi - lo) {
+                if t > lo + CUSP_SNAP * (hi - lo) && t < hi - CUSP_SNAP * (hi - lo) {
                     initial.push(t);
                 }
             }
@@ -539,13 +539,21 @@ fn check_ends(
 /// equal data (no conic segment, rounding-level developability).
 const CUSP_SNAP: f64 = 1e-4;
 
-/// Domain ends, the distinct knots of C₀, and the cusps not within
-/// [`CUSP_SNAP`] of those, without near duplicates (1e-9 of the range).
+/// The ends of the trace, the distinct knots of C₀ not within [`CUSP_SNAP`]
+/// of them, and the cusps not within [`CUSP_SNAP`] of those, without near
+/// duplicates (1e-9 of the range).
 fn initial_breakpoints(c0: &BSplineCurve, cusps: &[f64], ts: f64, te: f64) -> Vec<f64> {
-    let mut v: Vec<f64> = vec![ts, te];
-    v.extend(c0.knot_vector().distinct().into_iter().map(|(k, _)| k));
-    v.retain(|&t| t >= ts && t <= te);
     let snap = CUSP_SNAP * (te - ts);
+    let mut v: Vec<f64> = vec![ts, te];
+    // Knots too close to an end of the trace (e.g. where C₁ ends just past
+    // one) would make a span too short to carry a patch.
+    v.extend(
+        c0.knot_vector()
+            .distinct()
+            .into_iter()
+            .map(|(k, _)| k)
+            .filter(|&k| k - ts > snap && te - k > snap),
+    );
     let fixed = v.clone();
     v.extend(
         cusps
