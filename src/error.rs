@@ -712,6 +712,14 @@ pub enum DirectPatchDefect {
         /// The scale-free incidence of τ₀ ∩ τ₁ ∩ α with β.
         incidence: f64,
     },
+    /// Two neighbouring patches of a chain ([`hermite_g1`](crate::hermite_g1))
+    /// leave their shared generator on the same side: the surface folds back
+    /// there.
+    Fold {
+        /// The cosine between the two patches' boundary tangents at the
+        /// joint (≤ 0).
+        cosine: f64,
+    },
     /// The quadratic E₁₂c² + E₀₂c + E₀₁ = 0 for the Möbius factor of the β
     /// row has no positive root: the conics in α and β touch a on opposite
     /// sides, so no patch between the end generators is developable.
@@ -1126,6 +1134,10 @@ impl fmt::Display for DirectPatchDefect {
             DirectPatchDefect::EndTangentsMeetOnAxis { incidence } => write!(
                 f,
                 "the end tangents in α meet on α ∩ β (parallel for parallel planes; incidence {incidence:e}): no conic touches it"
+            ),
+            DirectPatchDefect::Fold { cosine } => write!(
+                f,
+                "the neighbouring patches fold back at the joint (cosine {cosine:e})"
             ),
             DirectPatchDefect::NoPositiveRoot { roots } => write!(
                 f,

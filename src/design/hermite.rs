@@ -7,7 +7,7 @@
 
 use crate::design::direct::{HermiteEnd, direct_patch};
 use crate::design::join::{checked_parameters, join_patches};
-use crate::{Counted, Error, Plane, RationalSurface};
+use crate::{Counted, DirectPatchDefect, Error, Plane, PointCurve, RationalSurface};
 
 /// The G¹ developable of degree (2, 1) through the first-order geometric
 /// Hermite data (gₖ, τₖ), k = 0, …, N − 1, between the reference planes α
@@ -46,8 +46,9 @@ use crate::{Counted, Error, Plane, RationalSurface};
 ///
 /// **Continuity.** The net is continuous, so the surface is C⁰ in t; it is
 /// G¹: neighbouring spans share the generator gₖ and the tangent plane τₖ
-/// along it (both are the direct patch's end data; for some data the two
-/// spans lie on the same side of gₖ, a fold, which is not detected). It is **not C¹ in t in
+/// along it (both are the direct patch's end data; where the two spans lie
+/// on the same side of gₖ, a fold, the interval after it is refused with
+/// [`DirectPatchDefect::Fold`]). It is **not C¹ in t in
 /// general**: the knot tₖ has multiplicity 2 = degree, and C¹ would need
 /// the shared vector Xₖ = xₖ·X₁ᵏ⁻¹ + yₖ·X₁ᵏ (Xₖ, X₁ᵏ⁻¹, X₁ᵏ are collinear
 /// in both rows, on τₖ ∩ α and τₖ ∩ β) with xₖ : yₖ = hₖ : hₖ₋₁ and
@@ -123,13 +124,38 @@ pub fn hermite_g1(
             })
         })
         .collect::<Result<Vec<_>, Error>>()?;
+    for (k, pair) in patches.windows(2).enumerate() {
+        let cosine = joint_cosine(&pair[0], &pair[1])?;
+        if !(cosine > 0.0) {
+            return Err(Error::HermiteInterval {
+                index: k + 1,
+                cause: Box::new(Error::DirectPatch(DirectPatchDefect::Fold { cosine })),
+            });
+        }
+    }
     join_patches(&patches, &ts)
+}
+
+/// The cosine between the boundary tangents of two neighbouring patches at
+/// their shared generator (the row whose tangents are longer: a row may be
+/// a cone's vertex): ≤ 0 where the second patch turns back over the first.
+fn joint_cosine(left: &RationalSurface, right: &RationalSurface) -> Result<f64, Error> {
+    let mut best = (0.0, 1.0);
+    for j in 0..2 {
+        let [_, a, ..] = left.column_curve(j)?.cartesian_derivatives(1.0)?;
+        let [_, b, ..] = right.column_curve(j)?.cartesian_derivatives(0.0)?;
+        let size = a.length() * b.length();
+        if size > best.0 {
+            best = (size, a.dot(b) / size);
+        }
+    }
+    Ok(best.1)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{DirectPatchDefect, Index, Line, Point};
+    use crate::{Index, Line, Point};
     use glam::DVec3;
 
     fn pl(a: f64, b: f64, c: f64, d: f64) -> Plane {
@@ -240,5 +266,21 @@ mod tests {
                 if matches!(**cause, Error::DirectPatch(DirectPatchDefect::NoConicSegment { .. }))
         ));
         assert!(e.to_string().contains("interval 1"));
+    }
+
+    #[test]
+    fn data_that_turn_back_are_a_fold() {
+        let (alpha, beta) = (pl(0.0, 0.0, 1.0, 0.0), pl(1.0, 0.0, -2.0, 1.0));
+        // The third datum lies between the first two: the second interval
+        // runs back over the first.
+        let data: Vec<HermiteEnd> = [-1.0, 0.8, 0.0].map(cylinder_end).to_vec();
+        let e = hermite_g1(alpha, beta, &data, None).unwrap_err();
+        assert!(
+            matches!(&e, Error::HermiteInterval { index: 1, cause }
+                if matches!(**cause, Error::DirectPatch(DirectPatchDefect::Fold { cosine }) if cosine < -0.99)),
+            "{e}"
+        );
+        let data: Vec<HermiteEnd> = [-1.0, 0.0, 0.8].map(cylinder_end).to_vec();
+        assert!(hermite_g1(alpha, beta, &data, None).is_ok());
     }
 }

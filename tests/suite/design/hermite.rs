@@ -157,12 +157,14 @@ proptest! {
 
     /// Data (gₖ, τₖ) of a random developable at increasing parameters,
     /// interpolated at those parameters: the joined surface satisfies
-    /// [`check`]. Rejected only when an interval has no finite direct
-    /// patch (no positive Möbius factor, a boundary through infinity).
+    /// [`check`]. Rejected when an interval has no finite direct patch (no
+    /// positive Möbius factor, a boundary through infinity) or the data fold
+    /// at a joint (now a named error, `DirectPatchDefect::Fold`; most random
+    /// draws do).
     #[test]
-    #[ignore = "open (issue 8): on ~7 % of runs random data give a near-collinear conic \
-                segment (NoConicSegment) or a developability defect above the conditioning \
-                model (2e-9), and some joints fold back (angle π); the fixture tests cover \
+    #[ignore = "open (issue 8): at a few thousand cases random data still give a \
+                developability defect above the conditioning model (up to 1.8e-9) and, \
+                with folds rejected, the reject cap is reached; the fixture tests cover \
                 hermite_g1 meanwhile"]
     fn random_hermite_data_give_g1_developables((curve, seeds, ts) in hermite_case()) {
         let Some((alpha, beta)) = reference_planes(&curve, &seeds) else {
@@ -193,6 +195,12 @@ proptest! {
                 ) =>
             {
                 return Err(TestCaseError::reject("no finite patch in an interval"));
+            }
+            // Random data may turn back at a joint: named, not a bad surface.
+            Err(Error::HermiteInterval { cause, .. })
+                if matches!(*cause, Error::DirectPatch(DirectPatchDefect::Fold { .. })) =>
+            {
+                return Err(TestCaseError::reject("the data fold at a joint"));
             }
             Err(e) => return Err(fail(format!("{e}"))),
         }
