@@ -768,8 +768,8 @@ pub enum G2HermiteDefect {
     /// the same side: second-order contact, but the surface folds back
     /// there (the shape invariant does not see the sense).
     Fold {
-        /// The cosine between the two cubics' derivatives off the tangent
-        /// plane at the joint (≤ 0).
+        /// The cosine between the two patches' boundary tangents at the
+        /// joint (≤ 0).
         cosine: f64,
     },
     /// The shape invariant K = a·c/b² at an end vanishes or is not finite.

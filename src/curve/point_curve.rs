@@ -160,22 +160,31 @@ pub trait PointCurve: RationalCurve<Element = Point> {
 
 impl<C: RationalCurve<Element = Point> + ?Sized> PointCurve for C {}
 
-/// [c, c′, c″, c‴] from [X, X′, X″, X‴], `None` at infinity.
-pub(crate) fn cartesian_from_homogeneous(h: [DVec4; 4]) -> Option<[DVec3; 4]> {
-    let w = [h[0].w, h[1].w, h[2].w, h[3].w];
-    let a = [
-        h[0].truncate(),
-        h[1].truncate(),
-        h[2].truncate(),
-        h[3].truncate(),
+/// [c, c′, …] from [X, X′, …] (N ≤ 4 derivatives of a homogeneous point
+/// curve X = (w·c, w)), `None` at infinity or for a non-finite result:
+///
+/// ```text
+/// c⁽ᵏ⁾ = (a⁽ᵏ⁾ − Σᵢ₌₁..ₖ C(k, i)·w⁽ⁱ⁾·c⁽ᵏ⁻ⁱ⁾) / w      (Leibniz rule for a = w·c)
+/// ```
+pub(crate) fn cartesian_from_homogeneous<const N: usize>(h: [DVec4; N]) -> Option<[DVec3; N]> {
+    const BINOMIAL: [[f64; 4]; 4] = [
+        [1.0, 0.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0, 0.0],
+        [1.0, 2.0, 1.0, 0.0],
+        [1.0, 3.0, 3.0, 1.0],
     ];
-    if !(w[0].abs() > DEPENDENCE_TOLERANCE * h[0].length()) {
+    debug_assert!((1..=4).contains(&N));
+    let w0 = h[0].w;
+    if !(w0.abs() > DEPENDENCE_TOLERANCE * h[0].length()) {
         return None;
     }
-    let c0 = a[0] / w[0];
-    let c1 = (a[1] - w[1] * c0) / w[0];
-    let c2 = (a[2] - 2.0 * w[1] * c1 - w[2] * c0) / w[0];
-    let c3 = (a[3] - 3.0 * w[1] * c2 - 3.0 * w[2] * c1 - w[3] * c0) / w[0];
-    let out = [c0, c1, c2, c3];
+    let mut out = [DVec3::ZERO; N];
+    for k in 0..N {
+        let mut a = h[k].truncate();
+        for i in 1..=k {
+            a -= BINOMIAL[k][i] * h[i].w * out[k - i];
+        }
+        out[k] = a / w0;
+    }
     out.iter().all(|v| v.is_finite()).then_some(out)
 }

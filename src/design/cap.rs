@@ -7,11 +7,13 @@
 
 use glam::{DVec3, DVec4};
 
-use crate::design::connect::{Smoothness, Span, SpanSource, angle_between, foot, refine_max};
+use crate::design::connect::{
+    Candidate, Smoothness, SpanSource, angle_between, foot, plane_normal,
+};
 use crate::design::hermite_g2::conic_weight;
 use crate::{
     BSplineCurve, Conversion, DualBezier, Error, Plane, Point, PointCurve, RationalCurve,
-    RationalSurface, ToTensorProduct, hermite_g2_cubic,
+    ToTensorProduct, hermite_g2_cubic,
 };
 
 /// Which end of C₀ a cap continues.
@@ -97,37 +99,6 @@ impl CapSource<'_> {
         let (v, v1, v2) = (plane(n), self.sigma * plane(n1), plane(n2));
         DualBezier::new(vec![v, v + v1 / 2.0, v + v1 + v2 / 2.0])
     }
-
-    /// Row, curve and tangent-plane errors at local s of a cap patch.
-    fn sample(
-        &self,
-        rows: &[BSplineCurve; 2],
-        s: f64,
-        a: f64,
-        b: f64,
-    ) -> Result<([f64; 2], f64), Error> {
-        let (pa, pb) = (self.param(a), self.param(b));
-        let guess = pa + s * (pb - pa);
-        let x = rows[self.row].point(s)?;
-        let (f, d) = foot(self.curve, x, guess, pa.min(pb), pa.max(pb), self.periodic)?;
-        let (_, e) = foot(
-            &rows[self.row],
-            self.curve.point(self.wrap(guess))?,
-            s,
-            0.0,
-            1.0,
-            false,
-        )?;
-        let v = (rows[1 - self.row].point(s)? - self.vertex).length();
-        let [c, c1, ..] = self.curve.cartesian_derivatives(f)?;
-        let exact = c1.cross(c - self.vertex);
-        let [_, r1, ..] = rows[self.row].cartesian_derivatives(s)?;
-        let n = r1.cross(x - self.vertex);
-        let mut out = [0.0; 2];
-        out[self.row] = d.max(e);
-        out[1 - self.row] = v;
-        Ok((out, angle_between(n, exact)))
-    }
 }
 
 impl SpanSource for CapSource<'_> {
@@ -135,7 +106,11 @@ impl SpanSource for CapSource<'_> {
         self.continuity
     }
 
-    fn patch(&self, a: f64, b: f64) -> Result<RationalSurface, Error> {
+    fn samples(&self) -> usize {
+        self.samples
+    }
+
+    fn candidate(&self, a: f64, b: f64) -> Result<Candidate, Error> {
         let (ca, cb) = (self.cone(a)?, self.cone(b)?);
         // The cone's vertex (its line of regression) is the cap's boundary
         // row in α or β: on the edge of the patch, not inside it, but the
@@ -145,9 +120,9 @@ impl SpanSource for CapSource<'_> {
             ..Conversion::default()
         };
         let (alpha, beta) = (self.alpha, self.beta);
-        match self.continuity {
+        let patch = match self.continuity {
             Smoothness::G2 => {
-                hermite_g2_cubic(&ca, &cb)?.to_tensor_product_with(alpha, beta, &conversion)
+                hermite_g2_cubic(&ca, &cb)?.to_tensor_product_with(alpha, beta, &conversion)?
             }
             Smoothness::G1 => {
                 let (m, w) = conic_weight(&ca, &cb)?.ok_or(Error::G2Hermite(
@@ -158,46 +133,45 @@ impl SpanSource for CapSource<'_> {
                     alpha,
                     beta,
                     &conversion,
-                )
+                )?
             }
-        }
+        };
+        Candidate::new(patch, (a, b, self.param(a), self.param(b)))
     }
 
-    fn screen(&self, patch: &RationalSurface, a: f64, b: f64, limit: f64) -> Result<f64, Error> {
-        let rows = [patch.column_curve(0)?, patch.column_curve(1)?];
-        let mut worst = 0.0f64;
-        for k in [4, 2, 6, 1, 3, 5, 7] {
-            let (d, _) = self.sample(&rows, k as f64 / 8.0, a, b)?;
-            worst = worst.max(d[0]).max(d[1]);
-            if worst > limit {
-                break;
-            }
+    /// The covered row against its curve; the vertex row against the vertex.
+    fn row_error(&self, c: &Candidate, s: f64, j: usize, both: bool) -> Result<f64, Error> {
+        let x = c.rows[j].point(s)?;
+        if j != self.row {
+            return Ok((x - self.vertex).length());
         }
-        Ok(worst)
-    }
-
-    fn span_of(&self, patch: RationalSurface, a: f64, b: f64) -> Result<Span, Error> {
-        let rows = [patch.column_curve(0)?, patch.column_curve(1)?];
-        let n = self.samples;
-        let mut dist = [vec![0.0; n + 1], vec![0.0; n + 1]];
-        let mut ang = vec![0.0; n + 1];
-        for k in 1..n {
-            let (d, g) = self.sample(&rows, k as f64 / n as f64, a, b)?;
-            dist[0][k] = d[0];
-            dist[1][k] = d[1];
-            ang[k] = g;
-        }
-        let mut distance = [0.0; 2];
-        for (j, d) in dist.iter().enumerate() {
-            distance[j] = refine_max(d, |s| Ok(self.sample(&rows, s, a, b)?.0[j]))?;
-        }
-        let angle = refine_max(&ang, |s| Ok(self.sample(&rows, s, a, b)?.1))?;
-        Ok(Span {
-            a,
-            b,
-            patch,
-            distance,
-            angle,
+        let (_, _, pa, pb) = c.range;
+        let guess = pa + s * (pb - pa);
+        let (_, d) = foot(self.curve, x, guess, pa.min(pb), pa.max(pb), self.periodic)?;
+        Ok(if both {
+            let y = self.curve.point(self.wrap(guess))?;
+            d.max(foot(&c.rows[j], y, s, 0.0, 1.0, false)?.1)
+        } else {
+            d
         })
+    }
+
+    /// Against the cone's tangent plane through the foot point's tangent.
+    fn angle_error(&self, c: &Candidate, s: f64) -> Result<f64, Error> {
+        let (_, _, pa, pb) = c.range;
+        let [x0, r0, ..] = c.rows[0].cartesian_derivatives(s)?;
+        let [x1, r1, ..] = c.rows[1].cartesian_derivatives(s)?;
+        let x = if self.row == 0 { x0 } else { x1 };
+        let (f, _) = foot(
+            self.curve,
+            x,
+            pa + s * (pb - pa),
+            pa.min(pb),
+            pa.max(pb),
+            self.periodic,
+        )?;
+        let [p, t, ..] = self.curve.cartesian_derivatives(f)?;
+        let exact = t.cross(p - self.vertex);
+        Ok(angle_between(plane_normal(x1 - x0, r0, r1), exact))
     }
 }

@@ -254,10 +254,14 @@ pub fn connect(
                 } else {
                     ts + (te - ts) * (k + 1) as f64 / n as f64
                 };
-                spans.push(ctx.span(a, b).map_err(|e| Error::HermiteInterval {
-                    index: k,
-                    cause: Box::new(e),
-                })?);
+                spans.push(
+                    ctx.candidate(a, b)
+                        .and_then(|c| ctx.span_of(c))
+                        .map_err(|e| Error::HermiteInterval {
+                            index: k,
+                            cause: Box::new(e),
+                        })?,
+                );
             }
             spans
         }
@@ -271,7 +275,7 @@ pub fn connect(
     let mut spans = spans;
     let mut caps = Vec::new();
     for gap in gaps.into_iter().flatten() {
-        let (cap, source) = gap.source(c0, c1, alpha, beta, options);
+        let (cap, source) = gap.source(c0, c1, alpha, beta, options)?;
         let (lo, hi) = cap.t_range;
         let mut initial = vec![lo, hi];
         let (sa, sb) = source.curve.domain();
@@ -382,8 +386,8 @@ impl Gap {
         alpha: Plane,
         beta: Plane,
         o: &ConnectOptions,
-    ) -> (EndCap, CapSource<'a>) {
-        match self {
+    ) -> Result<(EndCap, CapSource<'a>), Error> {
+        Ok(match self {
             Gap::RestOfC1 {
                 end,
                 theta,
@@ -391,7 +395,7 @@ impl Gap {
                 sigma,
                 length,
             } => {
-                let vertex = c0.point(theta).unwrap_or(DVec3::ZERO);
+                let vertex = c0.point(theta)?;
                 // Before C₀'s start the cap runs backwards in t.
                 let t_range = match end {
                     CurveEnd::Start => (theta - length, theta),
@@ -406,7 +410,7 @@ impl Gap {
                         });
                 let cap = EndCap {
                     at: end,
-                    vertex: Point::from_cartesian(vertex).unwrap_or(Point::ORIGIN),
+                    vertex: Point::from_cartesian(vertex)?,
                     vertex_on: 0,
                     covered: (phi.min(far), phi.max(far)),
                     t_range,
@@ -432,11 +436,11 @@ impl Gap {
                 phi,
                 limit,
             } => {
-                let vertex = c1.point(phi).unwrap_or(DVec3::ZERO);
+                let vertex = c1.point(phi)?;
                 let t_range = (theta.min(limit), theta.max(limit));
                 let cap = EndCap {
                     at: end,
-                    vertex: Point::from_cartesian(vertex).unwrap_or(Point::ORIGIN),
+                    vertex: Point::from_cartesian(vertex)?,
                     vertex_on: 1,
                     covered: t_range,
                     t_range,
@@ -456,7 +460,7 @@ impl Gap {
                 };
                 (cap, source)
             }
-        }
+        })
     }
 }
 
@@ -477,10 +481,11 @@ fn check_ends(
         // The trace must run over the whole domain; φ wraps with C₁.
         if ts > a0 + tol * (b0 - a0) || te < b0 - tol * (b0 - a0) {
             let start_short = ts > a0 + tol * (b0 - a0);
+            let theta = if start_short { ts } else { te };
             return Err(Error::Connect(ConnectDefect::IncompatibleEnd {
                 end: usize::from(!start_short),
-                theta: if start_short { ts } else { te },
-                phi: f64::NAN,
+                theta,
+                phi: env.phi(theta)?,
             }));
         }
         return Ok([None, None]);
@@ -617,27 +622,25 @@ fn refine<S: SpanSource>(
     let at_cusp = |t: f64| cusps.iter().any(|&c| (c - t).abs() <= snap);
     while let Some((a, b)) = pending.pop() {
         let count = done.len() + pending.len() + 1;
-        let patch = ctx.patch(a, b);
-        let (error, span) = match &patch {
-            Ok(p) => {
-                let screened = ctx.screen(p, a, b, o.tolerance)?;
+        // The span measured in full when it passes the screen; otherwise
+        // the screened distance and the candidate, measured only if the
+        // refinement has to stop here.
+        let (error, measured, unmeasured) = match ctx.candidate(a, b) {
+            Ok(c) => {
+                let screened = ctx.screen(&c, o.tolerance)?;
                 if screened <= o.tolerance {
-                    let s = ctx.span_of(p.clone(), a, b)?;
-                    let e = s.distance[0].max(s.distance[1]);
-                    let ok = e <= o.tolerance && s.angle <= o.angle_tolerance;
-                    let ratio = if s.angle > o.angle_tolerance {
-                        (s.angle / o.angle_tolerance).max(e / o.tolerance)
-                    } else {
-                        e / o.tolerance
-                    };
-                    (ratio, if ok { Some(s) } else { None })
+                    let s = ctx.span_of(c)?;
+                    let e = s.distance[0].max(s.distance[1]) / o.tolerance;
+                    (e.max(s.angle / o.angle_tolerance), Some(s), None)
                 } else {
-                    (screened / o.tolerance, None)
+                    (screened / o.tolerance, None, Some(c))
                 }
             }
-            Err(_) => (f64::INFINITY, None),
+            Err(_) => (f64::INFINITY, None, None),
         };
-        if let Some(s) = span {
+        if error <= 1.0
+            && let Some(s) = measured
+        {
             done.push(s);
             continue;
         }
@@ -661,13 +664,14 @@ fn refine<S: SpanSource>(
             (1..k as usize).map(|i| i as f64 / k).collect()
         };
         if count + cuts.len() > o.max_patches || b - a < 4.0 * eps {
-            let (distance, angle) = match patch {
-                Ok(p) => {
-                    let s = ctx.span_of(p, a, b)?;
-                    (s.distance[0].max(s.distance[1]), s.angle)
-                }
-                Err(_) => (f64::INFINITY, f64::INFINITY),
+            let span = match (measured, unmeasured) {
+                (Some(s), _) => Some(s),
+                (None, Some(c)) => Some(ctx.span_of(c)?),
+                _ => None,
             };
+            let (distance, angle) = span.map_or((f64::INFINITY, f64::INFINITY), |s| {
+                (s.distance[0].max(s.distance[1]), s.angle)
+            });
             return Err(Error::Connect(ConnectDefect::ToleranceNotMet {
                 patches: count,
                 theta: a,
@@ -687,25 +691,94 @@ fn refine<S: SpanSource>(
 
 /// A family of spans that [`refine`] can build and measure: the envelope
 /// between the curves, or an end cap.
-pub(super) trait SpanSource {
-    fn continuity(&self) -> Smoothness;
-    fn patch(&self, a: f64, b: f64) -> Result<RationalSurface, Error>;
-    fn screen(&self, patch: &RationalSurface, a: f64, b: f64, limit: f64) -> Result<f64, Error>;
-    fn span_of(&self, patch: RationalSurface, a: f64, b: f64) -> Result<Span, Error>;
+/// One candidate span: its patch over [a, b] of the surface's parameter and
+/// the parameters (p(a), p(b)) of the covered curve at its ends (C₁'s φ for
+/// the envelope, unwrapped across a closed C₁'s seam; the cap's own curve).
+pub(super) struct Candidate {
+    pub(super) patch: RationalSurface,
+    pub(super) rows: [BSplineCurve; 2],
+    pub(super) range: (f64, f64, f64, f64),
 }
 
-impl SpanSource for Context<'_> {
-    fn continuity(&self) -> Smoothness {
-        self.continuity
+impl Candidate {
+    pub(super) fn new(patch: RationalSurface, range: (f64, f64, f64, f64)) -> Result<Self, Error> {
+        let rows = [patch.column_curve(0)?, patch.column_curve(1)?];
+        Ok(Candidate { patch, rows, range })
     }
-    fn patch(&self, a: f64, b: f64) -> Result<RationalSurface, Error> {
-        Context::patch(self, a, b)
+}
+
+/// Samples of [`SpanSource::screen`] (the middle first: a Hermite span's
+/// error peaks inside).
+const SCREEN: [f64; 7] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875];
+
+/// A family of spans that [`refine`] can build and measure: the envelope
+/// between the curves, or an end cap. The sources differ in their patches
+/// and in what a sample compares; screening and the measurement are shared.
+pub(super) trait SpanSource {
+    /// G¹ or G².
+    fn continuity(&self) -> Smoothness;
+    /// Samples per patch of the full measurement.
+    fn samples(&self) -> usize;
+    /// The candidate patch over [a, b].
+    fn candidate(&self, a: f64, b: f64) -> Result<Candidate, Error>;
+    /// The distance of row j from its curve at the local parameter s: row →
+    /// curve (the foot point of the row point), and with `both` also curve
+    /// → row (from the curve point at the proportional parameter).
+    fn row_error(&self, c: &Candidate, s: f64, j: usize, both: bool) -> Result<f64, Error>;
+    /// The angle between the patch's tangent plane along the generator at
+    /// s and the exact one.
+    fn angle_error(&self, c: &Candidate, s: f64) -> Result<f64, Error>;
+
+    /// The largest row → curve distance over [`SCREEN`], stopping at the
+    /// first sample above `limit` (a cheap test before [`SpanSource::span_of`]).
+    fn screen(&self, c: &Candidate, limit: f64) -> Result<f64, Error> {
+        let mut worst = 0.0f64;
+        for s in SCREEN {
+            worst = worst
+                .max(self.row_error(c, s, 0, false)?)
+                .max(self.row_error(c, s, 1, false)?);
+            if worst > limit {
+                break;
+            }
+        }
+        Ok(worst)
     }
-    fn screen(&self, patch: &RationalSurface, a: f64, b: f64, limit: f64) -> Result<f64, Error> {
-        Context::screen(self, patch, a, b, limit)
-    }
-    fn span_of(&self, patch: RationalSurface, a: f64, b: f64) -> Result<Span, Error> {
-        Context::span_of(self, patch, a, b)
+
+    /// The measured span: both rows' distances both ways and the angle at
+    /// [`SpanSource::samples`] interior samples, each maximum refined by
+    /// [`refine_max`].
+    fn span_of(&self, c: Candidate) -> Result<Span, Error> {
+        let n = self.samples();
+        // Interior samples; the ends are the exact data (0).
+        let at = |f: &dyn Fn(f64) -> Result<f64, Error>| {
+            (0..=n)
+                .map(|k| {
+                    if k == 0 || k == n {
+                        Ok(0.0)
+                    } else {
+                        f(k as f64 / n as f64)
+                    }
+                })
+                .collect::<Result<Vec<f64>, Error>>()
+        };
+        let v = [
+            at(&|s| self.row_error(&c, s, 0, true))?,
+            at(&|s| self.row_error(&c, s, 1, true))?,
+            at(&|s| self.angle_error(&c, s))?,
+        ];
+        let distance = [
+            refine_max(&v[0], |s| self.row_error(&c, s, 0, true))?,
+            refine_max(&v[1], |s| self.row_error(&c, s, 1, true))?,
+        ];
+        let angle = refine_max(&v[2], |s| self.angle_error(&c, s))?;
+        let (a, b, ..) = c.range;
+        Ok(Span {
+            a,
+            b,
+            patch: c.patch,
+            distance,
+            angle,
+        })
     }
 }
 
@@ -722,146 +795,41 @@ struct Context<'a> {
 }
 
 impl Context<'_> {
-    /// The patch over [a, b] and its measured errors.
-    fn span(&self, a: f64, b: f64) -> Result<Span, Error> {
-        let patch = self.patch(a, b)?;
-        self.span_of(patch, a, b)
-    }
-
-    /// A patch over [a, b] with its measured errors.
-    fn span_of(&self, patch: RationalSurface, a: f64, b: f64) -> Result<Span, Error> {
-        let (distance, angle) = self.measure(&patch, a, b)?;
-        Ok(Span {
-            a,
-            b,
-            patch,
-            distance,
-            angle,
-        })
-    }
-
-    fn patch(&self, a: f64, b: f64) -> Result<RationalSurface, Error> {
+    /// The patch over [a, b] from the envelope's data at both ends.
+    fn patch(&self, a: f64, b: f64) -> Result<(RationalSurface, (f64, f64)), Error> {
         let (ja, jb) = (self.env.jet(a)?, self.env.jet(b)?);
         let (ca, cb) = (ja.osculating_cone()?, jb.osculating_cone()?);
-        match self.continuity {
-            Smoothness::G2 => hermite_g2_cubic(&ca, &cb)?.to_tensor_product(self.alpha, self.beta),
+        let patch = match self.continuity {
+            Smoothness::G2 => {
+                hermite_g2_cubic(&ca, &cb)?.to_tensor_product(self.alpha, self.beta)?
+            }
             Smoothness::G1 => {
                 if let Some((m, w)) = conic_weight(&ca, &cb)? {
                     let (t0, t1) = (ca.control_vectors()[0], cb.control_vectors()[0]);
-                    DualBezier::new(vec![t0, w * m, t1])?.to_tensor_product(self.alpha, self.beta)
+                    DualBezier::new(vec![t0, w * m, t1])?
+                        .to_tensor_product(self.alpha, self.beta)?
                 } else {
                     let end =
                         |f: &crate::EnvelopeFrame| HermiteEnd::new(f.generator, f.tangent_plane);
-                    direct_patch(self.alpha, self.beta, end(&ja.frame), end(&jb.frame))
+                    direct_patch(self.alpha, self.beta, end(&ja.frame), end(&jb.frame))?
                 }
             }
-        }
-    }
-
-    /// φ at the span's ends, unwrapped next to each other for a closed C₁
-    /// (a span may cross C₁'s seam).
-    fn phi_range(&self, a: f64, b: f64) -> Result<(f64, f64), Error> {
-        let (pa, mut pb) = (self.env.at(a)?.phi, self.env.at(b)?.phi);
-        if self.closed1 {
-            let (s, e) = self.c1.domain();
-            let period = e - s;
-            pb = pa + (pb - pa + 0.5 * period).rem_euclid(period) - 0.5 * period;
-        }
-        Ok((pa, pb))
-    }
-
-    /// The largest row → curve distance over `SCREEN` samples, stopping at
-    /// the first one above `limit` (a cheap test before [`Context::measure`]).
-    fn screen(&self, patch: &RationalSurface, a: f64, b: f64, limit: f64) -> Result<f64, Error> {
-        const SCREEN: usize = 8;
-        let rows = [patch.column_curve(0)?, patch.column_curve(1)?];
-        let (pa, pb) = self.phi_range(a, b)?;
-        let mut worst = 0.0f64;
-        // Middle first: the error of a Hermite span peaks inside.
-        for k in [4, 2, 6, 1, 3, 5, 7] {
-            let s = k as f64 / SCREEN as f64;
-            let x0 = rows[0].point(s)?;
-            let (_, d0) = foot(self.c0, x0, a + s * (b - a), a.min(b), a.max(b), false)?;
-            let x1 = rows[1].point(s)?;
-            let (_, d1) = foot(
-                self.c1,
-                x1,
-                pa + s * (pb - pa),
-                pa.min(pb),
-                pa.max(pb),
-                self.closed1,
-            )?;
-            worst = worst.max(d0).max(d1);
-            if worst > limit {
-                break;
-            }
-        }
-        Ok(worst)
-    }
-
-    /// The largest boundary distances (both ways) and tangent-plane angle
-    /// over the patch's samples.
-    fn measure(&self, patch: &RationalSurface, a: f64, b: f64) -> Result<([f64; 2], f64), Error> {
-        let rows = [patch.column_curve(0)?, patch.column_curve(1)?];
-        let n = self.samples;
-        let mut dist = [vec![0.0; n + 1], vec![0.0; n + 1]];
-        let mut ang = vec![0.0; n + 1];
-        let (pa, pb) = self.phi_range(a, b)?;
-        let range = (a, b, pa, pb);
-        for k in 1..n {
-            let s = k as f64 / n as f64;
-            let (d, g) = self.sample(&rows, s, range)?;
-            dist[0][k] = d[0];
-            dist[1][k] = d[1];
-            ang[k] = g;
-        }
-        // A parabolic step at each largest sample.
-        let mut out = [0.0; 2];
-        for (j, d) in dist.iter().enumerate() {
-            out[j] = refine_max(d, |s| self.sample_row(&rows, s, range, j))?;
-        }
-        let angle = refine_max(&ang, |s| self.sample_angle(&rows, s, range))?;
-        Ok((out, angle))
-    }
-
-    /// Distances at local parameter s of both rows from their curves (the
-    /// larger of row → curve, from the row point, and curve → row, from the
-    /// curve point at the proportional parameter) and the tangent-plane
-    /// angle against the exact envelope at the foot point on C₀.
-    fn sample(
-        &self,
-        rows: &[BSplineCurve; 2],
-        s: f64,
-        (a, b, pa, pb): (f64, f64, f64, f64),
-    ) -> Result<([f64; 2], f64), Error> {
-        let theta = a + s * (b - a);
-        let phi = pa + s * (pb - pa);
-        let x0 = rows[0].point(s)?;
-        let x1 = rows[1].point(s)?;
-        // Row → curve.
-        let (th, d0) = foot(self.c0, x0, theta, a.min(b), a.max(b), false)?;
-        let (_, d1) = foot(self.c1, x1, phi, pa.min(pb), pa.max(pb), self.closed1)?;
-        // Curve → row.
-        let (_, e0) = foot(&rows[0], self.c0.point(theta)?, s, 0.0, 1.0, false)?;
-        let (_, e1) = foot(
-            &rows[1],
-            self.c1.point(self.wrap1(phi))?,
-            s,
-            0.0,
-            1.0,
-            false,
-        )?;
-        // Tangent plane of the patch along the generator at s.
-        let [_, r0, ..] = rows[0].cartesian_derivatives(s)?;
-        let [_, r1, ..] = rows[1].cartesian_derivatives(s)?;
-        let g = x1 - x0;
-        let n = {
-            let (n0, n1) = (r0.cross(g), r1.cross(g));
-            if n0.length() >= n1.length() { n0 } else { n1 }
         };
-        let exact = self.exact_plane(th)?;
-        let angle = angle_between(n, exact.truncate());
-        Ok(([d0.max(e0), d1.max(e1)], angle))
+        Ok((patch, self.unwrapped(ja.frame.phi, jb.frame.phi)))
+    }
+
+    /// φ at a span's ends, unwrapped next to each other for a closed C₁ (a
+    /// span may cross C₁'s seam).
+    fn unwrapped(&self, pa: f64, pb: f64) -> (f64, f64) {
+        if !self.closed1 {
+            return (pa, pb);
+        }
+        let (s, e) = self.c1.domain();
+        let period = e - s;
+        (
+            pa,
+            pa + (pb - pa + 0.5 * period).rem_euclid(period) - 0.5 * period,
+        )
     }
 
     /// The exact envelope's tangent plane at C₀'s parameter θ, θ clamped to
@@ -876,53 +844,6 @@ impl Context<'_> {
             .homogeneous())
     }
 
-    /// The angle of [`Context::sample`] alone.
-    fn sample_angle(
-        &self,
-        rows: &[BSplineCurve; 2],
-        s: f64,
-        (a, b, _, _): (f64, f64, f64, f64),
-    ) -> Result<f64, Error> {
-        let x0 = rows[0].point(s)?;
-        let (th, _) = foot(self.c0, x0, a + s * (b - a), a.min(b), a.max(b), false)?;
-        let [_, r0, ..] = rows[0].cartesian_derivatives(s)?;
-        let [x1, r1, ..] = rows[1].cartesian_derivatives(s)?;
-        let g = x1 - x0;
-        let (n0, n1) = (r0.cross(g), r1.cross(g));
-        let n = if n0.length() >= n1.length() { n0 } else { n1 };
-        let exact = self.exact_plane(th)?;
-        Ok(angle_between(n, exact.truncate()))
-    }
-
-    /// The distance of [`Context::sample`] for one row only.
-    fn sample_row(
-        &self,
-        rows: &[BSplineCurve; 2],
-        s: f64,
-        (a, b, pa, pb): (f64, f64, f64, f64),
-        j: usize,
-    ) -> Result<f64, Error> {
-        let x = rows[j].point(s)?;
-        Ok(if j == 0 {
-            let theta = a + s * (b - a);
-            let (_, d) = foot(self.c0, x, theta, a.min(b), a.max(b), false)?;
-            let (_, e) = foot(&rows[0], self.c0.point(theta)?, s, 0.0, 1.0, false)?;
-            d.max(e)
-        } else {
-            let phi = pa + s * (pb - pa);
-            let (_, d) = foot(self.c1, x, phi, pa.min(pb), pa.max(pb), self.closed1)?;
-            let (_, e) = foot(
-                &rows[1],
-                self.c1.point(self.wrap1(phi))?,
-                s,
-                0.0,
-                1.0,
-                false,
-            )?;
-            d.max(e)
-        })
-    }
-
     /// C₁'s parameter wrapped into its domain when C₁ is closed.
     fn wrap1(&self, phi: f64) -> f64 {
         let (s, e) = self.c1.domain();
@@ -932,6 +853,63 @@ impl Context<'_> {
             phi
         }
     }
+}
+
+impl SpanSource for Context<'_> {
+    fn continuity(&self) -> Smoothness {
+        self.continuity
+    }
+
+    fn samples(&self) -> usize {
+        self.samples
+    }
+
+    fn candidate(&self, a: f64, b: f64) -> Result<Candidate, Error> {
+        let (patch, (pa, pb)) = self.patch(a, b)?;
+        Candidate::new(patch, (a, b, pa, pb))
+    }
+
+    fn row_error(&self, c: &Candidate, s: f64, j: usize, both: bool) -> Result<f64, Error> {
+        let (a, b, pa, pb) = c.range;
+        let row = &c.rows[j];
+        let x = row.point(s)?;
+        Ok(if j == 0 {
+            let theta = a + s * (b - a);
+            let (_, d) = foot(self.c0, x, theta, a.min(b), a.max(b), false)?;
+            if both {
+                d.max(foot(row, self.c0.point(theta)?, s, 0.0, 1.0, false)?.1)
+            } else {
+                d
+            }
+        } else {
+            let phi = pa + s * (pb - pa);
+            let (_, d) = foot(self.c1, x, phi, pa.min(pb), pa.max(pb), self.closed1)?;
+            if both {
+                d.max(foot(row, self.c1.point(self.wrap1(phi))?, s, 0.0, 1.0, false)?.1)
+            } else {
+                d
+            }
+        })
+    }
+
+    fn angle_error(&self, c: &Candidate, s: f64) -> Result<f64, Error> {
+        let (a, b, ..) = c.range;
+        let [x0, r0, ..] = c.rows[0].cartesian_derivatives(s)?;
+        let [x1, r1, ..] = c.rows[1].cartesian_derivatives(s)?;
+        let (th, _) = foot(self.c0, x0, a + s * (b - a), a.min(b), a.max(b), false)?;
+        Ok(angle_between(
+            plane_normal(x1 - x0, r0, r1),
+            self.exact_plane(th)?.truncate(),
+        ))
+    }
+}
+
+/// The normal of a patch's tangent plane along a generator g from the two
+/// rows' tangents there (the longer cross product: a row may be a cone's
+/// vertex, with zero tangent).
+pub(super) fn plane_normal(g: DVec3, r0: DVec3, r1: DVec3) -> DVec3 {
+    let (n0, n1) = (r0.cross(g), r1.cross(g));
+    if n0.length() >= n1.length() { n0 } else { n1 }
 }
 
 /// The unsigned angle between two planes' normals, in [0, π/2].
@@ -950,7 +928,7 @@ const GOLDEN_ITERATIONS: usize = 8;
 /// maximum and of the second if it is within 10 % of it (a sampled maximum of a smooth error lies up to 1/(2n)
 /// from the true one and falls short by up to ~ (π/2n)²/2 of it: 0.2 % for
 /// n = 24); never below the largest sample.
-pub(super) fn refine_max(v: &[f64], at: impl Fn(f64) -> Result<f64, Error>) -> Result<f64, Error> {
+fn refine_max(v: &[f64], at: impl Fn(f64) -> Result<f64, Error>) -> Result<f64, Error> {
     let n = v.len() - 1;
     let mut peaks: Vec<usize> = (1..n)
         .filter(|&k| v[k] >= v[k - 1] && v[k] >= v[k + 1])
@@ -1028,20 +1006,13 @@ pub(super) fn foot<C: PointCurve>(
     let mut h = [DVec4::ZERO; 3];
     for _ in 0..16 {
         curve.derivatives_into(wrap(t), &mut h)?;
-        // Point, first and second derivative by the quotient rule.
-        let w = h[0].w;
-        let p = h[0].truncate() / w;
-        let d = (h[1].truncate() - h[1].w * p) / w;
-        let dd = (h[2].truncate() - 2.0 * h[1].w * d - h[2].w * p) / w;
+        let [p, d, dd] = crate::curve::cartesian_from_homogeneous(h).ok_or(Error::Degenerate {
+            what: crate::Undefined::FinitePoint,
+            t: wrap(t),
+            u: None,
+        })?;
         let r = p - x;
         let dist = r.length();
-        if !dist.is_finite() {
-            return Err(Error::Degenerate {
-                what: crate::Undefined::FinitePoint,
-                t: wrap(t),
-                u: None,
-            });
-        }
         // Any curve point bounds the distance from above.
         if dist < best.1 {
             best = (t, dist);

@@ -6,8 +6,8 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 use crate::design::direct::{HermiteEnd, direct_patch};
-use crate::design::join::{checked_parameters, join_patches};
-use crate::{Counted, DirectPatchDefect, Error, Plane, PointCurve, RationalSurface};
+use crate::design::join::{checked_parameters, first_fold, join_patches};
+use crate::{Counted, DirectPatchDefect, Error, Plane, RationalSurface};
 
 /// The G¹ developable of degree (2, 1) through the first-order geometric
 /// Hermite data (gₖ, τₖ), k = 0, …, N − 1, between the reference planes α
@@ -124,32 +124,13 @@ pub fn hermite_g1(
             })
         })
         .collect::<Result<Vec<_>, Error>>()?;
-    for (k, pair) in patches.windows(2).enumerate() {
-        let cosine = joint_cosine(&pair[0], &pair[1])?;
-        if !(cosine > 0.0) {
-            return Err(Error::HermiteInterval {
-                index: k + 1,
-                cause: Box::new(Error::DirectPatch(DirectPatchDefect::Fold { cosine })),
-            });
-        }
+    if let Some((index, cosine)) = first_fold(&patches)? {
+        return Err(Error::HermiteInterval {
+            index,
+            cause: Box::new(Error::DirectPatch(DirectPatchDefect::Fold { cosine })),
+        });
     }
     join_patches(&patches, &ts)
-}
-
-/// The cosine between the boundary tangents of two neighbouring patches at
-/// their shared generator (the row whose tangents are longer: a row may be
-/// a cone's vertex): ≤ 0 where the second patch turns back over the first.
-fn joint_cosine(left: &RationalSurface, right: &RationalSurface) -> Result<f64, Error> {
-    let mut best = (0.0, 1.0);
-    for j in 0..2 {
-        let [_, a, ..] = left.column_curve(j)?.cartesian_derivatives(1.0)?;
-        let [_, b, ..] = right.column_curve(j)?.cartesian_derivatives(0.0)?;
-        let size = a.length() * b.length();
-        if size > best.0 {
-            best = (size, a.dot(b) / size);
-        }
-    }
-    Ok(best.1)
 }
 
 #[cfg(test)]

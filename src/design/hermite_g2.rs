@@ -7,7 +7,8 @@
 
 use glam::{DVec3, DVec4};
 
-use crate::design::join::{checked_parameters, join_patches};
+use crate::design::join::{checked_parameters, first_fold, join_patches};
+use crate::developable::common_factor;
 use crate::error::G2HermiteDefect;
 use crate::projective::{DEPENDENCE_TOLERANCE, rescaled, wedge_vectors};
 use crate::{Counted, DualBezier, Error, Plane, RationalCurve, RationalSurface, ToTensorProduct};
@@ -31,7 +32,9 @@ fn jet(curve: &DualBezier, end: usize) -> Result<Jet, Error> {
         }));
     }
     let b = curve.control_vectors();
-    let (m, s) = (m as f64, rescale_factor(&b[..3]));
+    // A common factor keeps products of the jet's vectors in range (K and
+    // the point of regression do not depend on it).
+    let (m, s) = (m as f64, common_factor(&b[..3]));
     let u = b[0] / s;
     let d1 = m * (b[1] - b[0]) / s;
     let d2 = m * (m - 1.0) * (b[2] - 2.0 * b[1] + b[0]) / s;
@@ -50,12 +53,6 @@ fn jet(curve: &DualBezier, end: usize) -> Result<Jet, Error> {
     })
 }
 
-/// The largest modulus among the vectors (1 when all vanish).
-fn rescale_factor(v: &[DVec4]) -> f64 {
-    let m = v.iter().map(|x| x.abs().max_element()).fold(0.0, f64::max);
-    if m > 0.0 && m.is_finite() { m } else { 1.0 }
-}
-
 /// The scale-free incidence |(b·x)a − (a·x)b| (a, b orthonormal, x unit)
 /// at or below which a point counts as lying on the line (1e-12): near a
 /// cusp of the line of regression the other end's point lies legitimately
@@ -66,8 +63,7 @@ const PENCIL_TOLERANCE: f64 = DEPENDENCE_TOLERANCE;
 /// The plane of the pencil spanned by `a` and `b` (a line) through the
 /// point `x`, normalized; `None` when x lies on the line.
 fn pencil_plane_through(a: DVec4, b: DVec4, x: DVec4) -> Option<DVec4> {
-    let (a, b) = (a / a.length(), b - b.dot(a) * a / a.length_squared());
-    let b = b / b.length();
+    let (a, b) = orthonormal_pencil(a, b);
     let p = b.dot(x) * a - a.dot(x) * b;
     let incidence = p.length();
     (incidence > PENCIL_TOLERANCE).then(|| p / incidence)
@@ -242,38 +238,24 @@ fn orthonormal_pencil(a: DVec4, b: DVec4) -> (DVec4, DVec4) {
     (a, b / b.length())
 }
 
-/// The weight w of the dual conic (τ₀, w·M, τ₁) whose shape invariant
-/// (1/2 for a conic in the basis (τ₀, w·M, τ₁)) matches both ends:
-/// w² = ‖τ₀‖‖τ₁‖/(2K), K the geometric mean of the ends' invariants in the
-/// unit basis (τ̂, M, τ̂′). Errors when the invariants have opposite signs.
+/// For conical data ([`conical`]): the common plane M and the weight w of
+/// the dual conic (τ₀, w·M, τ₁) whose shape invariant (1/2 for a conic in
+/// the basis (τ₀, w·M, τ₁)) matches both ends: w² = ‖τ₀‖‖τ₁‖/(2K), K the
+/// geometric mean of the ends' invariants in the unit basis (τ̂, M, τ̂′);
+/// `None` for data that are not conical. Errors when the invariants have
+/// opposite signs.
 pub(crate) fn conic_weight(
     start: &DualBezier,
     end: &DualBezier,
 ) -> Result<Option<(DVec4, f64)>, Error> {
     let (j0, j1) = (jet(start, 0)?, jet(end, 1)?);
-    let Some(m) = conical(&j0, &j1) else {
-        return Ok(None);
-    };
-    let t0 = j0.planes[0] / j0.planes[0].length();
-    let t1 = j1.planes[0] / j1.planes[0].length();
-    let k0 = shape(&j0, m, t1, 0)?;
-    let k1 = shape(&j1, m, t0, 1)?;
-    let k = (k0 * k1).sqrt().copysign(k0);
-    let w2 = j0.plane.length() * j1.plane.length() / (2.0 * k);
-    if !(k0 * k1 > 0.0 && w2 > 0.0 && w2.is_finite()) {
-        return Err(Error::G2Hermite(G2HermiteDefect::Shape {
-            end: 0,
-            value: k0,
-        }));
-    }
-    Ok(Some((m, w2.sqrt())))
+    conical(&j0, &j1)
+        .map(|m| Ok((m, conic_weight_of(&j0, &j1, m)?)))
+        .transpose()
 }
 
-/// The conical branch of [`hermite_g2_cubic`]: the dual conic
-/// (τ₀, w·M, τ₁) elevated to degree 3 fixes B₁, B₂; the weights then match
-/// both shape invariants exactly (for data from one quadratic cone: that
-/// cone).
-fn conical_cubic(j0: &Jet, j1: &Jet, m: DVec4) -> Result<DualBezier, Error> {
+/// The weight w of [`conic_weight`] for the plane M.
+fn conic_weight_of(j0: &Jet, j1: &Jet, m: DVec4) -> Result<f64, Error> {
     let t0 = j0.planes[0] / j0.planes[0].length();
     let t1 = j1.planes[0] / j1.planes[0].length();
     let k0 = shape(j0, m, t1, 0)?;
@@ -285,7 +267,15 @@ fn conical_cubic(j0: &Jet, j1: &Jet, m: DVec4) -> Result<DualBezier, Error> {
             value: k0,
         }));
     }
-    let wm = w2.sqrt() * m;
+    Ok(w2.sqrt())
+}
+
+/// The conical branch of [`hermite_g2_cubic`]: the dual conic
+/// (τ₀, w·M, τ₁) elevated to degree 3 fixes B₁, B₂; the weights then match
+/// both shape invariants exactly (for data from one quadratic cone: that
+/// cone).
+fn conical_cubic(j0: &Jet, j1: &Jet, m: DVec4) -> Result<DualBezier, Error> {
+    let wm = conic_weight_of(j0, j1, m)? * m;
     let c1 = (j0.plane + 2.0 * wm) / 3.0;
     let c2 = (2.0 * wm + j1.plane) / 3.0;
     solve_weights(j0, j1, c1 / c1.length(), c2 / c2.length())
@@ -432,37 +422,24 @@ pub fn hermite_g2(
         });
     }
     let ts = checked_parameters(params, n)?;
-    let interval = |k: usize| {
-        move |e: Error| Error::HermiteInterval {
-            index: k,
-            cause: Box::new(e),
-        }
-    };
-    let cubics = cones
+    let patches = cones
         .windows(2)
         .enumerate()
-        .map(|(k, pair)| hermite_g2_cubic(&pair[0], &pair[1]).map_err(interval(k)))
+        .map(|(k, pair)| {
+            hermite_g2_cubic(&pair[0], &pair[1])
+                .and_then(|c| c.to_tensor_product(alpha, beta))
+                .map_err(|e| Error::HermiteInterval {
+                    index: k,
+                    cause: Box::new(e),
+                })
+        })
         .collect::<Result<Vec<_>, Error>>()?;
-    // A fold: the cubics on both sides of a joint leave it along the same
-    // side of the generator (second-order contact, but the surface turns
-    // back; the shape invariant cannot see the sense).
-    for (k, pair) in cubics.windows(2).enumerate() {
-        let (l, r) = (pair[0].control_vectors(), pair[1].control_vectors());
-        let tau = l[3] / l[3].length();
-        let out = |v: DVec4| v - v.dot(tau) * tau;
-        let (a, b) = (out(l[3] - l[2]), out(r[1] - r[0]));
-        let cosine = a.dot(b) / (a.length() * b.length());
-        if !(cosine > 0.0) {
-            return Err(interval(k + 1)(Error::G2Hermite(G2HermiteDefect::Fold {
-                cosine,
-            })));
-        }
+    if let Some((index, cosine)) = first_fold(&patches)? {
+        return Err(Error::HermiteInterval {
+            index,
+            cause: Box::new(Error::G2Hermite(G2HermiteDefect::Fold { cosine })),
+        });
     }
-    let patches = cubics
-        .iter()
-        .enumerate()
-        .map(|(k, c)| c.to_tensor_product(alpha, beta).map_err(interval(k)))
-        .collect::<Result<Vec<_>, Error>>()?;
     join_patches(&patches, &ts)
 }
 

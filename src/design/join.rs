@@ -6,7 +6,7 @@
 
 use glam::DVec4;
 
-use crate::{Error, KnotVector, RationalSurface};
+use crate::{Error, KnotVector, PointCurve, RationalSurface};
 
 /// The Bézier patches Sₖ of degree (p, 1), k = 0, …, N − 1, where the last
 /// column of Sₖ₋₁ and the first column of Sₖ represent the same two points
@@ -58,8 +58,36 @@ pub(crate) fn join_patches(
     RationalSurface::new(KnotVector::new(p, knots)?, KnotVector::bezier(1)?, rows)
 }
 
+/// The first joint where neighbouring patches leave their shared generator
+/// on the same side (the surface folds back there): the index of the patch
+/// after it and the cosine between the two patches' boundary tangents at
+/// the joint (≤ 0), taken on the row whose tangents are longer (a row may
+/// be a cone's vertex). The Hermite data cannot show this: the tangent
+/// plane (and the shape invariant) are blind to the sense.
+///
+/// ```text
+/// cos = (Sₖ₋₁,t(1, j) · Sₖ,t(0, j)) / (‖Sₖ₋₁,t‖ ‖Sₖ,t‖)
+/// ```
+pub(crate) fn first_fold(patches: &[RationalSurface]) -> Result<Option<(usize, f64)>, Error> {
+    for (k, pair) in patches.windows(2).enumerate() {
+        let mut best = (0.0, 1.0);
+        for j in 0..2 {
+            let [_, a, ..] = pair[0].column_curve(j)?.cartesian_derivatives(1.0)?;
+            let [_, b, ..] = pair[1].column_curve(j)?.cartesian_derivatives(0.0)?;
+            let size = a.length() * b.length();
+            if size > best.0 {
+                best = (size, a.dot(b) / size);
+            }
+        }
+        if !(best.1 > 0.0) {
+            return Ok(Some((k + 1, best.1)));
+        }
+    }
+    Ok(None)
+}
+
 /// The factor λ with a ≈ λ·b (least squares, a·b/b·b).
-pub(crate) fn ratio(a: DVec4, b: DVec4) -> f64 {
+fn ratio(a: DVec4, b: DVec4) -> f64 {
     a.dot(b) / b.dot(b)
 }
 
