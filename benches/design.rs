@@ -5,33 +5,12 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use developable::{
-    BSplineCurve, ConnectOptions, Envelope, KnotVector, RationalBSpline, Smoothness, TraceOptions,
-    connect,
-};
+use developable::{BSplineCurve, ConnectOptions, Envelope, Smoothness, TraceOptions, connect};
 use glam::DVec3;
 
 fn ellipse(a: f64, b: f64, z: f64) -> BSplineCurve {
-    let w = std::f64::consts::FRAC_1_SQRT_2;
-    let p = [
-        (1.0, 0.0),
-        (1.0, 1.0),
-        (0.0, 1.0),
-        (-1.0, 1.0),
-        (-1.0, 0.0),
-        (-1.0, -1.0),
-        (0.0, -1.0),
-        (1.0, -1.0),
-        (1.0, 0.0),
-    ]
-    .map(|(x, y)| DVec3::new(a * x, b * y, z));
-    let k = KnotVector::new(
-        2,
-        vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
-    )
-    .expect("valid knots");
-    RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0])
-        .expect("valid curve")
+    BSplineCurve::ellipse(DVec3::new(0.0, 0.0, z), a * DVec3::X, b * DVec3::Y)
+        .expect("valid ellipse")
 }
 
 fn bench_design(c: &mut Criterion) {

@@ -834,24 +834,7 @@ fn quarter_cone() -> Result<DualBezier, Error> {
 /// rational quadratic NURBS (weights 1, 1/√2, …; knots 0 0 0 1 1 2 2 3 3 4
 /// 4 4): parameter k ∈ {0, 1, 2, 3} is the angle k·π/2.
 fn ellipse(a: f64, b: f64, h: f64) -> Result<BSplineCurve, Error> {
-    let w = std::f64::consts::FRAC_1_SQRT_2;
-    let p = [
-        (1.0, 0.0),
-        (1.0, 1.0),
-        (0.0, 1.0),
-        (-1.0, 1.0),
-        (-1.0, 0.0),
-        (-1.0, -1.0),
-        (0.0, -1.0),
-        (1.0, -1.0),
-        (1.0, 0.0),
-    ]
-    .map(|(x, y)| DVec3::new(a * x, b * y, h));
-    let knots = KnotVector::new(
-        2,
-        vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
-    )?;
-    RationalBSpline::from_weighted(knots, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0])
+    BSplineCurve::ellipse(DVec3::new(0.0, 0.0, h), a * DVec3::X, b * DVec3::Y)
 }
 
 /// The distance of x from the ellipse (a·cos s, b·sin s, h), independent of

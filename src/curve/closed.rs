@@ -32,10 +32,7 @@ const SEAM_ANGLE: f64 = 1e-9;
 /// use developable::is_closed;
 /// use glam::DVec3;
 /// let w = std::f64::consts::FRAC_1_SQRT_2;
-/// let p = [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (-1.0, 1.0), (-1.0, 0.0),
-///     (-1.0, -1.0), (0.0, -1.0), (1.0, -1.0), (1.0, 0.0)].map(|(x, y)| DVec3::new(x, y, 0.0));
-/// let k = KnotVector::new(2, vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]).unwrap();
-/// let circle = RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap();
+/// let circle = BSplineCurve::ellipse(DVec3::ZERO, DVec3::X, DVec3::Y).unwrap();
 /// assert!(is_closed(&circle));
 /// // A quarter arc is not closed.
 /// let arc = BezierCurve::from_weighted(&[DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y], &[1.0, w, 1.0]).unwrap();
@@ -69,28 +66,10 @@ pub fn is_closed<C: PointCurve + ?Sized>(curve: &C) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{BezierCurve, KnotVector, RationalBSpline};
+    use crate::{BezierCurve, RationalBSpline};
 
     fn circle(a: f64) -> RationalBSpline<crate::Point> {
-        let w = std::f64::consts::FRAC_1_SQRT_2;
-        let p = [
-            (1.0, 0.0),
-            (1.0, 1.0),
-            (0.0, 1.0),
-            (-1.0, 1.0),
-            (-1.0, 0.0),
-            (-1.0, -1.0),
-            (0.0, -1.0),
-            (1.0, -1.0),
-            (1.0, 0.0),
-        ]
-        .map(|(x, y)| DVec3::new(a * x, y, 0.0));
-        let k = KnotVector::new(
-            2,
-            vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
-        )
-        .unwrap();
-        RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+        RationalBSpline::ellipse(DVec3::ZERO, a * DVec3::X, DVec3::Y).unwrap()
     }
 
     #[test]

@@ -15,6 +15,7 @@ mod closed;
 mod conic;
 mod continuity;
 mod curve_eq;
+mod ellipse;
 mod form;
 mod frame_elements;
 mod joins;

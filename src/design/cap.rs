@@ -39,8 +39,20 @@ pub enum CurveEnd {
 /// ```
 ///
 /// ```
+/// use developable::prelude::*;
 /// use developable::{CurveEnd, EndCap};
-/// fn at(cap: &EndCap) -> CurveEnd { cap.at }
+/// use glam::DVec3;
+/// // A half circle under a quarter circle on one axis: the quarter ends
+/// // first, so a cone from its end point covers the rest of the half circle.
+/// let c0 = BSplineCurve::ellipse(DVec3::ZERO, DVec3::X, DVec3::Y).unwrap().segment(0.0, 2.0).unwrap();
+/// let c1 = BSplineCurve::ellipse(DVec3::Z, 2.0 * DVec3::X, 2.0 * DVec3::Y).unwrap().segment(0.0, 1.0).unwrap();
+/// let mut o = ConnectOptions::new(Smoothness::G1, 1e-9);
+/// o.end_caps = true;
+/// let c = connect(&c0, &c1, &o).unwrap();
+/// let cap: EndCap = c.caps[0];
+/// assert_eq!((cap.at, cap.vertex_on), (CurveEnd::End, 1));
+/// assert!(cap.vertex.to_cartesian().unwrap().distance(DVec3::new(0.0, 2.0, 1.0)) < 1e-12);
+/// assert!(c.surface.point(1.5, 1.0).unwrap().distance(DVec3::new(0.0, 2.0, 1.0)) < 1e-12);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EndCap {

@@ -98,8 +98,15 @@ impl ConnectOptions {
 /// ```
 ///
 /// ```
-/// use developable::Connection;
-/// fn errors(c: &Connection) -> [f64; 2] { c.max_boundary_error }
+/// use developable::prelude::*;
+/// use glam::DVec3;
+/// // Circles of radii 1 and 2 on one axis: the cone, exact with the four knot spans.
+/// let c0 = BSplineCurve::ellipse(DVec3::ZERO, DVec3::X, DVec3::Y).unwrap();
+/// let c1 = BSplineCurve::ellipse(DVec3::Z, 2.0 * DVec3::X, 2.0 * DVec3::Y).unwrap();
+/// let c: Connection = connect(&c0, &c1, &ConnectOptions::new(Smoothness::G1, 1e-9)).unwrap();
+/// assert!(c.closed && c.caps.is_empty() && c.cusps.is_empty());
+/// assert!(c.max_boundary_error[0].max(c.max_boundary_error[1]) < 1e-14);
+/// assert_eq!(c.surface.point(0.0, 1.0).unwrap(), c1.point(0.0).unwrap());
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Connection {
@@ -137,8 +144,15 @@ impl Connection {
     /// ```
     ///
     /// ```
-    /// use developable::Connection;
-    /// fn count(c: &Connection) -> usize { c.patches() }
+    /// use developable::prelude::*;
+    /// use glam::DVec3;
+    /// let c0 = BSplineCurve::ellipse(DVec3::ZERO, DVec3::X, DVec3::Y).unwrap();
+    /// let c1 = BSplineCurve::ellipse(DVec3::Z, 1.5 * DVec3::X, 0.8 * DVec3::Y).unwrap();
+    /// let mut o = ConnectOptions::new(Smoothness::G2, 1.0);
+    /// o.patches = Some(8);
+    /// let c = connect(&c0, &c1, &o).unwrap();
+    /// assert_eq!(c.patches(), 8);
+    /// assert_eq!(c.surface.knots_t().distinct().len(), c.patches() + 1);
     /// ```
     #[must_use]
     pub fn patches(&self) -> usize {
@@ -200,12 +214,7 @@ pub(super) struct Span {
 /// use glam::DVec3;
 /// // Two coaxial circles (radii 1 and 2, planes z = 0 and z = 1): a cone.
 /// fn circle(r: f64, z: f64) -> BSplineCurve {
-///     let w = std::f64::consts::FRAC_1_SQRT_2;
-///     let p = [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (-1.0, 1.0), (-1.0, 0.0),
-///         (-1.0, -1.0), (0.0, -1.0), (1.0, -1.0), (1.0, 0.0)]
-///         .map(|(x, y)| DVec3::new(r * x, r * y, z));
-///     let k = KnotVector::new(2, vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]).unwrap();
-///     RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+///     BSplineCurve::ellipse(DVec3::new(0.0, 0.0, z), r * DVec3::X, r * DVec3::Y).unwrap()
 /// }
 /// for continuity in [Smoothness::G1, Smoothness::G2] {
 ///     let c = connect(&circle(1.0, 0.0), &circle(2.0, 1.0), &ConnectOptions::new(continuity, 1e-9)).unwrap();

@@ -139,12 +139,7 @@ pub struct EnvelopeFrame {
 /// use glam::DVec3;
 /// // Two circles (radii 1, 2) on one axis in the planes z = 0, z = 1: a cone.
 /// fn circle(r: f64, z: f64) -> BSplineCurve {
-///     let w = std::f64::consts::FRAC_1_SQRT_2;
-///     let p = [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (-1.0, 1.0), (-1.0, 0.0),
-///         (-1.0, -1.0), (0.0, -1.0), (1.0, -1.0), (1.0, 0.0)]
-///         .map(|(x, y)| DVec3::new(r * x, r * y, z));
-///     let k = KnotVector::new(2, vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]).unwrap();
-///     RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+///     BSplineCurve::ellipse(DVec3::new(0.0, 0.0, z), r * DVec3::X, r * DVec3::Y).unwrap()
 /// }
 /// let (c0, c1) = (circle(1.0, 0.0), circle(2.0, 1.0));
 /// let e = Envelope::trace(&c0, &c1, (0.0, 0.0), TraceOptions::default()).unwrap();
@@ -802,28 +797,10 @@ fn check_not_coplanar(a: &[DVec4], b: &[DVec4]) -> Result<(), Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{BSplineCurve, BezierCurve, KnotVector, RationalBSpline};
+    use crate::{BSplineCurve, BezierCurve};
 
     fn circle(r: f64, z: f64) -> BSplineCurve {
-        let w = std::f64::consts::FRAC_1_SQRT_2;
-        let p = [
-            (1.0, 0.0),
-            (1.0, 1.0),
-            (0.0, 1.0),
-            (-1.0, 1.0),
-            (-1.0, 0.0),
-            (-1.0, -1.0),
-            (0.0, -1.0),
-            (1.0, -1.0),
-            (1.0, 0.0),
-        ]
-        .map(|(x, y)| DVec3::new(r * x, r * y, z));
-        let k = KnotVector::new(
-            2,
-            vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
-        )
-        .unwrap();
-        RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+        BSplineCurve::ellipse(DVec3::new(0.0, 0.0, z), r * DVec3::X, r * DVec3::Y).unwrap()
     }
 
     #[test]

@@ -100,11 +100,7 @@ impl EnvelopeJet {
     /// assert!(flat.osculating_cone().unwrap().generator(0.0).is_err());
     /// // Two coaxial circles (radii 1, 2 in z = 0, 1): the cone itself, vertex (0, 0, −1).
     /// fn circle(r: f64, z: f64) -> BSplineCurve {
-    ///     let w = std::f64::consts::FRAC_1_SQRT_2;
-    ///     let p = [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (-1.0, 1.0), (-1.0, 0.0),
-    ///         (-1.0, -1.0), (0.0, -1.0), (1.0, -1.0), (1.0, 0.0)].map(|(x, y)| DVec3::new(r * x, r * y, z));
-    ///     let k = KnotVector::new(2, vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]).unwrap();
-    ///     RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+    ///     BSplineCurve::ellipse(DVec3::new(0.0, 0.0, z), r * DVec3::X, r * DVec3::Y).unwrap()
     /// }
     /// let e = Envelope::trace(&circle(1.0, 0.0), &circle(2.0, 1.0), (0.0, 0.0), TraceOptions::default()).unwrap();
     /// let j = e.jet(1.3).unwrap();
@@ -233,11 +229,7 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
     /// use developable::prelude::*;
     /// use glam::DVec3;
     /// fn ellipse(a: f64, b: f64, z: f64) -> BSplineCurve {
-    ///     let w = std::f64::consts::FRAC_1_SQRT_2;
-    ///     let p = [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (-1.0, 1.0), (-1.0, 0.0),
-    ///         (-1.0, -1.0), (0.0, -1.0), (1.0, -1.0), (1.0, 0.0)].map(|(x, y)| DVec3::new(a * x, b * y, z));
-    ///     let k = KnotVector::new(2, vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]).unwrap();
-    ///     RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+    ///     BSplineCurve::ellipse(DVec3::new(0.0, 0.0, z), a * DVec3::X, b * DVec3::Y).unwrap()
     /// }
     /// let (c0, c1) = (ellipse(1.0, 1.0, 0.0), ellipse(1.5, 0.8, 1.0));
     /// let cusps = Envelope::trace_convex(&c0, &c1, TraceOptions::default()).unwrap().cusps().unwrap();
@@ -372,11 +364,7 @@ impl<A: PointCurve, B: PointCurve> Envelope<A, B> {
     /// use developable::prelude::*;
     /// use glam::DVec3;
     /// fn ellipse(a: f64, b: f64, z: f64) -> BSplineCurve {
-    ///     let w = std::f64::consts::FRAC_1_SQRT_2;
-    ///     let p = [(1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (-1.0, 1.0), (-1.0, 0.0),
-    ///         (-1.0, -1.0), (0.0, -1.0), (1.0, -1.0), (1.0, 0.0)].map(|(x, y)| DVec3::new(a * x, b * y, z));
-    ///     let k = KnotVector::new(2, vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]).unwrap();
-    ///     RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+    ///     BSplineCurve::ellipse(DVec3::new(0.0, 0.0, z), a * DVec3::X, b * DVec3::Y).unwrap()
     /// }
     /// let (c0, c1) = (ellipse(1.0, 1.0, 0.0), ellipse(1.5, 0.8, 1.0));
     /// let e = Envelope::trace_convex(&c0, &c1, TraceOptions::default()).unwrap();
@@ -501,32 +489,12 @@ fn diagonal(points: &[DVec3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{
-        BSplineCurve, Element, KnotVector, PlaneCurve, Point, RationalBSpline, RationalCurve,
-    };
+    use crate::{BSplineCurve, Element, PlaneCurve, Point, RationalCurve};
 
     /// The ellipse a × b about `center` in the plane of the orthonormal
     /// `ex`, `ey`, starting at `center + a·ex`.
     fn ellipse(a: f64, b: f64, center: DVec3, ex: DVec3, ey: DVec3) -> BSplineCurve {
-        let w = std::f64::consts::FRAC_1_SQRT_2;
-        let p = [
-            (1.0, 0.0),
-            (1.0, 1.0),
-            (0.0, 1.0),
-            (-1.0, 1.0),
-            (-1.0, 0.0),
-            (-1.0, -1.0),
-            (0.0, -1.0),
-            (1.0, -1.0),
-            (1.0, 0.0),
-        ]
-        .map(|(x, y)| center + a * x * ex + b * y * ey);
-        let k = KnotVector::new(
-            2,
-            vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
-        )
-        .unwrap();
-        RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+        BSplineCurve::ellipse(center, a * ex, b * ey).unwrap()
     }
 
     fn flat(a: f64, b: f64, z: f64) -> BSplineCurve {

@@ -122,30 +122,12 @@ pub fn plane_of<C: PointCurve + ?Sized>(curve: &C, tolerance: f64) -> Result<Pla
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{BSplineCurve, BezierCurve, Element, KnotVector, RationalBSpline};
+    use crate::{BSplineCurve, BezierCurve, Element};
 
     /// The unit circle about `center` in the plane spanned by the
     /// orthonormal `ex`, `ey`.
     fn circle(center: DVec3, ex: DVec3, ey: DVec3) -> BSplineCurve {
-        let w = std::f64::consts::FRAC_1_SQRT_2;
-        let p = [
-            (1.0, 0.0),
-            (1.0, 1.0),
-            (0.0, 1.0),
-            (-1.0, 1.0),
-            (-1.0, 0.0),
-            (-1.0, -1.0),
-            (0.0, -1.0),
-            (1.0, -1.0),
-            (1.0, 0.0),
-        ]
-        .map(|(x, y)| center + x * ex + y * ey);
-        let k = KnotVector::new(
-            2,
-            vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
-        )
-        .unwrap();
-        RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+        BSplineCurve::ellipse(center, ex, ey).unwrap()
     }
 
     #[test]

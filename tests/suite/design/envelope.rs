@@ -13,25 +13,7 @@ use crate::support::*;
 /// The ellipse with semi-axes a, b about `center`, in the plane spanned by
 /// `ex`, `ey` (quarter arcs, weights 1, √½, 1, knots of multiplicity 2).
 pub(super) fn ellipse(a: f64, b: f64, center: DVec3, ex: DVec3, ey: DVec3) -> BSplineCurve {
-    let w = std::f64::consts::FRAC_1_SQRT_2;
-    let p = [
-        (1.0, 0.0),
-        (1.0, 1.0),
-        (0.0, 1.0),
-        (-1.0, 1.0),
-        (-1.0, 0.0),
-        (-1.0, -1.0),
-        (0.0, -1.0),
-        (1.0, -1.0),
-        (1.0, 0.0),
-    ]
-    .map(|(x, y)| center + a * x * ex + b * y * ey);
-    let k = KnotVector::new(
-        2,
-        vec![0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0],
-    )
-    .unwrap();
-    RationalBSpline::from_weighted(k, &p, &[1.0, w, 1.0, w, 1.0, w, 1.0, w, 1.0]).unwrap()
+    BSplineCurve::ellipse(center, a * ex, b * ey).unwrap()
 }
 
 pub(super) fn horizontal(a: f64, b: f64, z: f64) -> BSplineCurve {
