@@ -40,7 +40,17 @@ pub trait PointCurve: RationalCurve<Element = Point> {
     /// assert_eq!(c.point(0.25).unwrap(), DVec3::new(0.5, 0.0, 0.0));
     /// ```
     fn point(&self, t: f64) -> Result<DVec3, Error> {
-        Ok(self.cartesian_derivatives(t)?[0])
+        // Order 0 only: one de Boor pyramid, not the derivative tower.
+        let mut h = [DVec4::ZERO; 1];
+        self.derivatives_into(t, &mut h)?;
+        match cartesian_from_homogeneous(h) {
+            Some([p]) => Ok(p),
+            None => Err(Error::Degenerate {
+                what: Undefined::FinitePoint,
+                t,
+                u: None,
+            }),
+        }
     }
 
     /// The Cartesian point and its first three derivatives

@@ -7,12 +7,13 @@
 use glam::{DVec3, DVec4};
 
 use crate::design::cap::{CapSource, CurveEnd, EndCap};
+use crate::design::cusp_jet::{Side, cusp_unit};
 use crate::design::hermite_g2::conic_weight;
 use crate::design::join::join_patches;
 use crate::error::ConnectDefect;
 use crate::{
-    Argument, BSplineCurve, CurveForm, DualBezier, Envelope, Error, HermiteEnd, Plane, Point,
-    PointCurve, RationalCurve, RationalSurface, ToTensorProduct, TraceOptions, direct_patch,
+    Argument, BSplineCurve, CurveForm, DualBezier, Envelope, EnvelopeJet, Error, HermiteEnd, Plane,
+    Point, PointCurve, RationalCurve, RationalSurface, ToTensorProduct, TraceOptions, direct_patch,
     hermite_g2_cubic, is_closed, plane_of,
 };
 
@@ -185,7 +186,11 @@ pub(super) struct Span {
 ///    ([`hermite_g2_cubic`]) converted to (4, 1) for G². Where the data
 ///    are conical (the points of regression on the other end's
 ///    generator), G¹ uses the dual conic with the curvature-matched
-///    weight, so cones and cylinders come out exact.
+///    weight, so cones and cylinders come out exact. For G², the two
+///    spans at a cusp breakpoint share a jet chosen to minimise their
+///    error instead of the envelope's own (the class-3 cubic cannot
+///    follow the cusp's stationary osculating plane: order 4 instead of
+///    2; [notes](crate::math) §6); they are settled first.
 /// 4. Each patch's errors are **measured** against the exact curves and
 ///    envelope at `samples` parameters (foot points by Newton's method,
 ///    the largest refined by a parabolic step); a span over tolerance, or
@@ -243,16 +248,7 @@ pub fn connect(
     let gaps = check_ends(&env, c0, c1, closed, options.end_caps)?;
     let cusps = env.cusps()?;
     let (ts, te) = env.theta_range();
-    let ctx = Context {
-        env: &env,
-        c0,
-        c1,
-        alpha,
-        beta,
-        closed1: is_closed(c1),
-        continuity: options.continuity,
-        samples: options.samples,
-    };
+    let mut ctx = Context::new(&env, [c0, c1], [alpha, beta], options);
     let spans = match options.patches {
         Some(n) => {
             let mut spans = Vec::with_capacity(n);
@@ -274,12 +270,31 @@ pub fn connect(
             }
             spans
         }
-        None => refine(
-            &ctx,
-            initial_breakpoints(c0, &cusps, ts, te),
-            &cusps,
-            options,
-        )?,
+        None => {
+            let breaks = initial_breakpoints(c0, &cusps, ts, te);
+            let mut all = breaks.clone();
+            let mut fixed = Vec::new();
+            if options.continuity == Smoothness::G2 {
+                for (at, unit) in cusp_units(&ctx, &breaks, &cusps, closed, options)? {
+                    ctx.cusp_jets.push((at, unit.jet));
+                    if closed && at == ts {
+                        ctx.cusp_jets.push((te, unit.jet));
+                    }
+                    all.extend(unit.ends);
+                    fixed.extend(unit.spans);
+                }
+                all.sort_by(f64::total_cmp);
+                all.dedup();
+            }
+            let intervals = all
+                .windows(2)
+                .map(|w| (w[0], w[1]))
+                .filter(|&(a, b)| !fixed.iter().any(|s: &Span| s.a == a && s.b == b))
+                .collect();
+            let mut spans = refine(&ctx, intervals, &cusps, options, fixed.len())?;
+            spans.append(&mut fixed);
+            spans
+        }
     };
     let mut spans = spans;
     let mut caps = Vec::new();
@@ -297,7 +312,8 @@ pub fn connect(
             }
         }
         initial.sort_by(f64::total_cmp);
-        let mut capped = refine(&source, initial, &[], options)?;
+        let intervals = initial.windows(2).map(|w| (w[0], w[1])).collect();
+        let mut capped = refine(&source, intervals, &[], options, spans.len())?;
         spans.append(&mut capped);
         caps.push(cap);
     }
@@ -591,6 +607,61 @@ fn initial_breakpoints(c0: &BSplineCurve, cusps: &[f64], ts: f64, te: f64) -> Ve
     out
 }
 
+/// The shared jets at the cusp breakpoints of a G² connection
+/// ([`cusp_unit`]), with the spans next to them: each side of a cusp
+/// breakpoint reaches at most to the neighbouring breakpoint, or halfway
+/// to it when that is a cusp breakpoint too; a closed curve's start is
+/// also its end.
+fn cusp_units(
+    ctx: &Context<'_>,
+    breaks: &[f64],
+    cusps: &[f64],
+    closed: bool,
+    o: &ConnectOptions,
+) -> Result<Vec<(f64, crate::design::cusp_jet::CuspUnit)>, Error> {
+    let n = breaks.len();
+    let (ts, te) = (breaks[0], breaks[n - 1]);
+    let snap = CUSP_SNAP * (te - ts);
+    let near_cusp = |t: f64| cusps.iter().any(|&c| (c - t).abs() <= snap);
+    let at_cusp = |i: usize| {
+        near_cusp(breaks[i])
+            || (closed && (i == 0 || i == n - 1) && (near_cusp(ts) || near_cusp(te)))
+    };
+    let limit = |near: f64, other: usize| {
+        if at_cusp(other) {
+            0.5 * (near + breaks[other])
+        } else {
+            breaks[other]
+        }
+    };
+    let mut out = Vec::new();
+    for (i, &at) in breaks.iter().enumerate() {
+        if !at_cusp(i) || (closed && i == n - 1) {
+            continue;
+        }
+        let mut sides = Vec::with_capacity(2);
+        if i > 0 {
+            sides.push(Side {
+                near: at,
+                limit: limit(at, i - 1),
+            });
+        } else if closed {
+            sides.push(Side {
+                near: te,
+                limit: limit(te, n - 2),
+            });
+        }
+        if i + 1 < n {
+            sides.push(Side {
+                near: at,
+                limit: limit(at, i + 1),
+            });
+        }
+        out.push((at, cusp_unit(ctx, at, &sides, o)?));
+    }
+    Ok(out)
+}
+
 /// Order of convergence assumed for a span that ends at a cusp of the line
 /// of regression (measured: ≈ 2 for G², 4 for G¹ on the headline case).
 fn cusp_order(c: Smoothness) -> f64 {
@@ -619,18 +690,21 @@ fn smooth_order(c: Smoothness) -> f64 {
 /// tolerance); only candidates get the full measurement.
 fn refine<S: SpanSource>(
     ctx: &S,
-    initial: Vec<f64>,
+    intervals: Vec<(f64, f64)>,
     cusps: &[f64],
     o: &ConnectOptions,
+    fixed: usize,
 ) -> Result<Vec<Span>, Error> {
-    let mut pending: Vec<(f64, f64)> = initial.windows(2).rev().map(|w| (w[0], w[1])).collect();
+    let (Some(&(ts, _)), Some(&(_, te))) = (intervals.first(), intervals.last()) else {
+        return Ok(Vec::new());
+    };
+    let mut pending: Vec<(f64, f64)> = intervals.into_iter().rev().collect();
     let mut done: Vec<Span> = Vec::new();
-    let (ts, te) = (initial[0], initial[initial.len() - 1]);
     let eps = 1e-9 * (te - ts);
     let snap = CUSP_SNAP * (te - ts);
     let at_cusp = |t: f64| cusps.iter().any(|&c| (c - t).abs() <= snap);
     while let Some((a, b)) = pending.pop() {
-        let count = done.len() + pending.len() + 1;
+        let count = fixed + done.len() + pending.len() + 1;
         // The span measured in full when it passes the screen; otherwise
         // the screened distance and the candidate, measured only if the
         // refinement has to stop here.
@@ -792,8 +866,8 @@ pub(super) trait SpanSource {
 }
 
 /// What every span needs.
-struct Context<'a> {
-    env: &'a Envelope<BSplineCurve, BSplineCurve>,
+pub(super) struct Context<'a> {
+    pub(super) env: &'a Envelope<BSplineCurve, BSplineCurve>,
     c0: &'a BSplineCurve,
     c1: &'a BSplineCurve,
     alpha: Plane,
@@ -801,12 +875,60 @@ struct Context<'a> {
     closed1: bool,
     continuity: Smoothness,
     samples: usize,
+    /// The shared jets chosen at cusp breakpoints ([`cusp_unit`]), by
+    /// parameter (a closed curve's start cusp also at the trace's end).
+    cusp_jets: Vec<(f64, EnvelopeJet)>,
 }
 
-impl Context<'_> {
-    /// The patch over [a, b] from the envelope's data at both ends.
-    fn patch(&self, a: f64, b: f64) -> Result<(RationalSurface, (f64, f64)), Error> {
-        let (ja, jb) = (self.env.jet(a)?, self.env.jet(b)?);
+impl<'a> Context<'a> {
+    /// The context of the envelope between `curves` with reference planes
+    /// `planes` (α of C₀, β of C₁), no cusp jets yet.
+    pub(super) fn new(
+        env: &'a Envelope<BSplineCurve, BSplineCurve>,
+        curves: [&'a BSplineCurve; 2],
+        planes: [Plane; 2],
+        options: &ConnectOptions,
+    ) -> Self {
+        Context {
+            env,
+            c0: curves[0],
+            c1: curves[1],
+            alpha: planes[0],
+            beta: planes[1],
+            closed1: is_closed(curves[1]),
+            continuity: options.continuity,
+            samples: options.samples,
+            cusp_jets: Vec::new(),
+        }
+    }
+
+    /// The jet at a breakpoint: the one chosen for a cusp there, otherwise
+    /// the envelope's.
+    fn jet(&self, t: f64) -> Result<EnvelopeJet, Error> {
+        match self.cusp_jets.iter().find(|(at, _)| *at == t) {
+            Some((_, j)) => Ok(*j),
+            None => self.env.jet(t),
+        }
+    }
+
+    /// The candidate over [a, b] from these jets at its ends.
+    pub(super) fn candidate_from(
+        &self,
+        a: f64,
+        b: f64,
+        ja: &EnvelopeJet,
+        jb: &EnvelopeJet,
+    ) -> Result<Candidate, Error> {
+        let (patch, (pa, pb)) = self.patch(ja, jb)?;
+        Candidate::new(patch, (a, b, pa, pb))
+    }
+
+    /// The patch between two jets, and φ at its ends.
+    fn patch(
+        &self,
+        ja: &EnvelopeJet,
+        jb: &EnvelopeJet,
+    ) -> Result<(RationalSurface, (f64, f64)), Error> {
         let (ca, cb) = (ja.osculating_cone()?, jb.osculating_cone()?);
         let patch = match self.continuity {
             Smoothness::G2 => {
@@ -829,7 +951,7 @@ impl Context<'_> {
 
     /// φ at a span's ends, unwrapped next to each other for a closed C₁ (a
     /// span may cross C₁'s seam).
-    fn unwrapped(&self, pa: f64, pb: f64) -> (f64, f64) {
+    pub(super) fn unwrapped(&self, pa: f64, pb: f64) -> (f64, f64) {
         if !self.closed1 {
             return (pa, pb);
         }
@@ -853,6 +975,24 @@ impl Context<'_> {
             .homogeneous())
     }
 
+    /// The foot point on its curve of row j's point at s, from the curve
+    /// parameter `guess` (Newton's method, [`foot`]): (parameter, distance).
+    pub(super) fn row_foot(
+        &self,
+        c: &Candidate,
+        s: f64,
+        j: usize,
+        guess: f64,
+    ) -> Result<(f64, f64), Error> {
+        let (a, b, pa, pb) = c.range;
+        let x = c.rows[j].point(s)?;
+        if j == 0 {
+            foot(self.c0, x, guess, a.min(b), a.max(b), false)
+        } else {
+            foot(self.c1, x, guess, pa.min(pb), pa.max(pb), self.closed1)
+        }
+    }
+
     /// C₁'s parameter wrapped into its domain when C₁ is closed.
     fn wrap1(&self, phi: f64) -> f64 {
         let (s, e) = self.c1.domain();
@@ -874,8 +1014,7 @@ impl SpanSource for Context<'_> {
     }
 
     fn candidate(&self, a: f64, b: f64) -> Result<Candidate, Error> {
-        let (patch, (pa, pb)) = self.patch(a, b)?;
-        Candidate::new(patch, (a, b, pa, pb))
+        self.candidate_from(a, b, &self.jet(a)?, &self.jet(b)?)
     }
 
     fn row_error(&self, c: &Candidate, s: f64, j: usize, both: bool) -> Result<f64, Error> {

@@ -11,6 +11,7 @@
 mod cap;
 mod class3;
 mod connect;
+mod cusp_jet;
 mod direct;
 mod envelope;
 mod envelope_jet;
