@@ -199,6 +199,11 @@ pub enum Error {
     /// The developable connecting two curves
     /// ([`connect`](crate::connect), §6) cannot be built as asked.
     Connect(ConnectDefect),
+    /// A surface cannot be unrolled into a flat pattern as asked.
+    Unroll(UnrollDefect),
+    /// A surface or drawing cannot be written in an exchange format
+    /// (STEP, IGES, STL, DXF, SVG).
+    Export(ExportDefect),
     /// The direct patch of one interval of a Hermite interpolation
     /// ([`hermite_g1`](crate::hermite_g1)) fails: interval `index` runs from
     /// datum `index` to datum `index + 1`.
@@ -863,6 +868,60 @@ impl fmt::Display for ConnectDefect {
     }
 }
 
+/// Why a surface cannot be unrolled ([`Error::Unroll`]), with the figures.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum UnrollDefect {
+    /// The surface's developability defect exceeds the tolerance (and a
+    /// best-effort unrolling was not asked for).
+    NotDevelopable {
+        /// The measured, scale-free defect.
+        defect: f64,
+        /// The tolerance it was compared with.
+        tolerance: f64,
+    },
+}
+
+impl fmt::Display for UnrollDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            UnrollDefect::NotDevelopable { defect, tolerance } => write!(
+                f,
+                "not developable: defect {defect:e} exceeds the tolerance {tolerance:e}"
+            ),
+        }
+    }
+}
+
+/// Why a surface or drawing cannot be written ([`Error::Export`]), with
+/// the figures.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum ExportDefect {
+    /// The weight function has a zero or negative value, so no knot
+    /// insertion makes every weight positive (STEP and IGES need positive
+    /// weights): the smallest weight found, at the surface parameters.
+    NonPositiveWeight {
+        /// The weight.
+        weight: f64,
+        /// The parameter t where it was found.
+        t: f64,
+        /// The parameter u where it was found.
+        u: f64,
+    },
+}
+
+impl fmt::Display for ExportDefect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            ExportDefect::NonPositiveWeight { weight, t, u } => write!(
+                f,
+                "the weight function is not positive: {weight:e} at (t, u) = ({t}, {u})"
+            ),
+        }
+    }
+}
+
 /// Which numeric argument of [`Error::InvalidArgument`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
@@ -1276,6 +1335,8 @@ impl fmt::Display for Error {
             Error::DirectPatch(defect) => write!(f, "direct (2, 1) patch: {defect}"),
             Error::G2Hermite(defect) => write!(f, "class-3 Hermite interval: {defect}"),
             Error::Connect(defect) => write!(f, "connect: {defect}"),
+            Error::Unroll(defect) => write!(f, "unroll: {defect}"),
+            Error::Export(defect) => write!(f, "export: {defect}"),
             Error::HermiteInterval { index, cause } => write!(
                 f,
                 "Hermite interval {index} (data {index} to {}): {cause}",

@@ -75,10 +75,12 @@ mod curve;
 mod design;
 mod developable;
 mod error;
+mod export;
 #[cfg(test)]
 mod fixtures;
 mod projective;
 mod surface;
+mod unroll;
 
 #[doc = include_str!("../docs/math.md")]
 pub mod math {}
@@ -116,8 +118,8 @@ pub use developable::{
 };
 pub use error::{
     Argument, ConicCondition, ConicDefect, ConnectDefect, Counted, DirectPatchDefect,
-    ElementDefect, EnvelopeDefect, Error, G2HermiteDefect, Index, Parameter, ReferencePlane,
-    TrimCurve, TwoViewDefect, Undefined,
+    ElementDefect, EnvelopeDefect, Error, ExportDefect, G2HermiteDefect, Index, Parameter,
+    ReferencePlane, TrimCurve, TwoViewDefect, Undefined, UnrollDefect,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
