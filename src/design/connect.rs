@@ -7,7 +7,7 @@
 use glam::{DVec3, DVec4};
 
 use crate::design::cap::{CapSource, CurveEnd, EndCap};
-use crate::design::cusp_jet::{Side, cusp_unit};
+use crate::design::cusp_jet::{CuspUnit, Side, cusp_unit};
 use crate::design::hermite_g2::conic_weight;
 use crate::design::join::join_patches;
 use crate::error::ConnectDefect;
@@ -275,7 +275,7 @@ pub fn connect(
             let mut all = breaks.clone();
             let mut fixed = Vec::new();
             if options.continuity == Smoothness::G2 {
-                for (at, unit) in cusp_units(&ctx, &breaks, &cusps, closed, options)? {
+                for (at, unit) in cusp_units(&ctx, &breaks, &cusps, closed, options) {
                     ctx.cusp_jets.push((at, unit.jet));
                     if closed && at == ts {
                         ctx.cusp_jets.push((te, unit.jet));
@@ -611,14 +611,15 @@ fn initial_breakpoints(c0: &BSplineCurve, cusps: &[f64], ts: f64, te: f64) -> Ve
 /// ([`cusp_unit`]), with the spans next to them: each side of a cusp
 /// breakpoint reaches at most to the neighbouring breakpoint, or halfway
 /// to it when that is a cusp breakpoint too; a closed curve's start is
-/// also its end.
+/// also its end. A cusp whose [`cusp_unit`] fails is left out (its
+/// breakpoint keeps the envelope's jet).
 fn cusp_units(
     ctx: &Context<'_>,
     breaks: &[f64],
     cusps: &[f64],
     closed: bool,
     o: &ConnectOptions,
-) -> Result<Vec<(f64, crate::design::cusp_jet::CuspUnit)>, Error> {
+) -> Vec<(f64, CuspUnit)> {
     let n = breaks.len();
     let (ts, te) = (breaks[0], breaks[n - 1]);
     let snap = CUSP_SNAP * (te - ts);
@@ -657,9 +658,14 @@ fn cusp_units(
                 limit: limit(at, i + 1),
             });
         }
-        out.push((at, cusp_unit(ctx, at, &sides, o)?));
+        // A cusp whose jet cannot be chosen (an envelope jet that fails
+        // inside a side) keeps the envelope's jet: the refinement then
+        // treats it as before.
+        if let Ok(unit) = cusp_unit(ctx, at, &sides, o) {
+            out.push((at, unit));
+        }
     }
-    Ok(out)
+    out
 }
 
 /// Order of convergence assumed for a span that ends at a cusp of the line

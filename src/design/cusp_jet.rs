@@ -223,6 +223,9 @@ pub(super) fn cusp_unit(
             .map(|(s, h)| ctx.env.jet(s.near + h))
             .collect::<Result<_, _>>()?;
         let h2 = h.iter().map(|h| h.abs()).fold(0.0, f64::max).powi(2);
+        if !(h2 > 0.0 && h2.is_finite()) {
+            break;
+        }
         let build = |j: &EnvelopeJet, k: usize| -> Result<Candidate, Error> {
             let (s, hk) = (sides[k], h[k]);
             if hk > 0.0 {
