@@ -909,6 +909,75 @@ pub enum ExportDefect {
         /// The parameter u where it was found.
         u: f64,
     },
+    /// Knot insertion did not make every weight positive within its cap
+    /// ([`MAX_WEIGHT_REFINEMENTS`](crate::MAX_WEIGHT_REFINEMENTS) rounds or
+    /// 2²⁰ control points) although the sampled weight function is positive:
+    /// the rounds done and the smallest weight left.
+    WeightRefinementLimit {
+        /// Rounds of insertion done.
+        insertions: usize,
+        /// The smallest weight of the refined net.
+        weight: f64,
+    },
+    /// A control point of a net to be written lies at infinity (its weight
+    /// is too small for a Cartesian point): surface index and (i, j).
+    ControlPointAtInfinity {
+        /// Index of the surface in the slice given.
+        surface: usize,
+        /// Index in the t-direction.
+        i: usize,
+        /// Index in the u-direction.
+        j: usize,
+    },
+    /// No surface to write (a STEP shell or IGES file needs at least one).
+    NoSurfaces,
+    /// A STEP file that is not ISO 10303-21 text (or has no DATA section):
+    /// the line where reading stopped.
+    StepSyntax {
+        /// The 1-based line.
+        line: usize,
+    },
+    /// A STEP surface instance whose attributes, or the points it
+    /// references, are missing or of another form than the reader's subset.
+    StepInstance {
+        /// The instance id (#id).
+        id: usize,
+    },
+    /// A text field of an IGES global section longer than a record allows.
+    IgesText {
+        /// Its length in characters.
+        length: usize,
+        /// The longest allowed.
+        max: usize,
+    },
+    /// A triangle of a mesh refers to a vertex that does not exist.
+    VertexIndex {
+        /// The triangle's index.
+        triangle: usize,
+        /// The vertex index it holds.
+        index: u32,
+        /// The number of vertices.
+        count: usize,
+    },
+    /// A mesh vertex with a coordinate that is not finite as a 32-bit float
+    /// (STL stores f32).
+    NonFiniteVertex {
+        /// The vertex's index.
+        index: usize,
+    },
+    /// A polyline of a drawing with too few points (two for an open one,
+    /// three for a closed outline).
+    PolylinePoints {
+        /// The smallest number allowed.
+        min: usize,
+        /// The number of points given.
+        found: usize,
+    },
+    /// A text label whose height is not positive and finite.
+    LabelHeight {
+        /// The height given.
+        height: f64,
+    },
 }
 
 impl fmt::Display for ExportDefect {
@@ -918,6 +987,52 @@ impl fmt::Display for ExportDefect {
                 f,
                 "the weight function is not positive: {weight:e} at (t, u) = ({t}, {u})"
             ),
+            ExportDefect::WeightRefinementLimit { insertions, weight } => write!(
+                f,
+                "{insertions} rounds of knot insertion left a weight of {weight:e}: the weight function is too close to zero"
+            ),
+            ExportDefect::ControlPointAtInfinity { surface, i, j } => write!(
+                f,
+                "control point ({i}, {j}) of surface {surface} lies at infinity (its weight is too small)"
+            ),
+            ExportDefect::NoSurfaces => write!(f, "no surface to write"),
+            ExportDefect::StepSyntax { line } => {
+                write!(
+                    f,
+                    "not a STEP (ISO 10303-21) file: syntax error at line {line}"
+                )
+            }
+            ExportDefect::StepInstance { id } => write!(
+                f,
+                "STEP instance #{id} is not a B-spline surface of the supported form (or refers to a missing point)"
+            ),
+            ExportDefect::IgesText { length, max } => write!(
+                f,
+                "an IGES text field of {length} characters is longer than the {max} allowed"
+            ),
+            ExportDefect::VertexIndex {
+                triangle,
+                index,
+                count,
+            } => write!(
+                f,
+                "triangle {triangle} refers to vertex {index}, but the mesh has {count} vertices"
+            ),
+            ExportDefect::NonFiniteVertex { index } => {
+                write!(f, "mesh vertex {index} is not finite as a 32-bit float")
+            }
+            ExportDefect::PolylinePoints { min, found } => {
+                write!(
+                    f,
+                    "this polyline needs at least {min} points, {found} given"
+                )
+            }
+            ExportDefect::LabelHeight { height } => {
+                write!(
+                    f,
+                    "a label's height must be positive and finite, {height} given"
+                )
+            }
         }
     }
 }

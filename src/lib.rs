@@ -37,6 +37,12 @@
 //!   the Cartesian points and weights of a file, and
 //!   [`RationalSurface::contact_along`] measures the G⁰/G¹ contact of two
 //!   patches along an [`Edge`].
+//! * Exchange files ([notes](crate::exchange)): [`write_step`] (STEP AP214,
+//!   read back by [`read_step`]) and [`write_iges`] (IGES 5.3) write the
+//!   net of [`exchange_net`] (clamped knots, positive weights, exact
+//!   decimals), [`Mesh::write_stl_binary`] and [`Mesh::write_stl_ascii`]
+//!   meshes, [`write_dxf`] (DXF R12) and [`write_svg`] flat [`Drawing`]s on
+//!   the [`Layer`]s CUT, BEND, RULING, LABEL.
 //! * Feature `serde`: validated Serialize/Deserialize for the public types.
 //!
 //! Conventions ([notes](crate::math) §1): homogeneous vectors put the weight **last**,
@@ -85,6 +91,9 @@ mod unroll;
 #[doc = include_str!("../docs/math.md")]
 pub mod math {}
 
+#[doc = include_str!("../docs/exchange.md")]
+pub mod exchange {}
+
 /// The README's quick start, compiled and run as a doc test.
 #[doc = include_str!("../README.md")]
 #[cfg(doctest)]
@@ -121,6 +130,10 @@ pub use error::{
     ElementDefect, EnvelopeDefect, Error, ExportDefect, G2HermiteDefect, Index, Parameter,
     ReferencePlane, TrimCurve, TwoViewDefect, Undefined, UnrollDefect,
 };
+pub use export::{
+    Drawing, IgesOptions, Label, Layer, MAX_WEIGHT_REFINEMENTS, Polyline, StepOptions,
+    exchange_net, read_step, write_dxf, write_iges, write_step, write_svg,
+};
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,
     projective_distance, wedge, wedge_homogeneous,
@@ -145,14 +158,15 @@ pub use surface::{
 pub mod prelude {
     pub use crate::{
         BSplineCurve, BezierCurve, Bisector, ConnectOptions, Connection, Continuity, Conversion,
-        CurveForm, DevelopableKind, DualBSpline, DualBezier, Edge, Element, Envelope,
-        EnvelopeFrame, EnvelopeJet, Error, FrameChoice, G2Continuation, HermiteEnd, KnotVector,
-        Line, Mesh, Orientation, OsculatingConics, Plane, PlaneCurve, Point, PointCurve,
-        PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier, RationalCurve,
-        RationalSurface, ReducedPatch, ScalarBezier, Smoothness, ToTensorProduct, TraceEnd,
-        TraceOptions, connect, contact_order, developability_defect, direct_patch,
-        geometric_continuity, hermite_g1, hermite_g2, hermite_g2_cubic, is_closed, orient_planes,
-        osculant_contact, plane_of, to_tensor_product_reduced, to_tensor_product_reduced_with,
-        trimmed_patch, wedge,
+        CurveForm, DevelopableKind, Drawing, DualBSpline, DualBezier, Edge, Element, Envelope,
+        EnvelopeFrame, EnvelopeJet, Error, FrameChoice, G2Continuation, HermiteEnd, IgesOptions,
+        KnotVector, Layer, Line, Mesh, Orientation, OsculatingConics, Plane, PlaneCurve, Point,
+        PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier,
+        RationalCurve, RationalSurface, ReducedPatch, ScalarBezier, Smoothness, StepOptions,
+        ToTensorProduct, TraceEnd, TraceOptions, connect, contact_order, developability_defect,
+        direct_patch, exchange_net, geometric_continuity, hermite_g1, hermite_g2, hermite_g2_cubic,
+        is_closed, orient_planes, osculant_contact, plane_of, read_step, to_tensor_product_reduced,
+        to_tensor_product_reduced_with, trimmed_patch, wedge, write_dxf, write_iges, write_step,
+        write_svg,
     };
 }

@@ -13,6 +13,8 @@
 //!   Cartesian form, edge contact and the developability test on converted
 //!   developables);
 //! * `design`: the design constructions of the paper (§2, §3, §5);
+//! * `export`: exchange files (the STEP round trip and positive weights on
+//!   converted developables, STL ASCII against binary);
 //! * `serde` (feature `serde`): JSON round trips and validation.
 //!
 //! `support` holds the shared strategies, comparisons and shapes. Every
@@ -25,6 +27,7 @@ mod support;
 mod curve;
 mod design;
 mod developable;
+mod export;
 mod projective;
 #[cfg(feature = "serde")]
 mod serde;
