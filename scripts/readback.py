@@ -12,9 +12,13 @@ other programs and checks it against OUTDIR/expected.json:
 * DXF with ezdxf: audit without errors, the layers, the CUT outline closed
   with the expected shoelace area and perimeter (relative 1e-12).
 
+With `--unroll OUTDIR REPORT`, it checks the files of the `unroll` example
+against its JSON report instead (the DXF outline against the report's).
+
 One line per check; exit status 1 if any fails.
 
     python3 scripts/readback.py OUTDIR
+    python3 scripts/readback.py --unroll OUTDIR REPORT.json
 """
 import json
 import math
@@ -189,7 +193,75 @@ def check_dxf(path, want):
     )
 
 
+def check_unroll(folder, report_path):
+    """The files of `examples/unroll.rs` against its JSON report: the STEP
+    and IGES surface read as one valid B-spline face, the STL read, the DXF
+    outline equal to the report's outline (shoelace area and perimeter) and
+    within the chord tolerance of the exact flat area, the SVG well formed."""
+    import ezdxf
+    import xml.etree.ElementTree as ET
+
+    report = json.load(open(report_path))
+    for name, kind in (("surface.step", "step"), ("surface.igs", "iges")):
+        path = os.path.join(folder, name)
+        shape = read_cad(path, kind)
+        if shape is None:
+            continue
+        from OCP.BRepCheck import BRepCheck_Analyzer
+
+        faces = faces_of(shape)
+        check(f"{name}: 1 face", len(faces) == 1, f"{len(faces)} face(s)")
+        check(f"{name}: BRepCheck_Analyzer valid", BRepCheck_Analyzer(shape).IsValid())
+        for face in faces[:1]:
+            bs, kind_of = bspline_of(face)
+            check(f"{name}: Geom_BSplineSurface", bs is not None, str(kind_of))
+            if bs is not None:
+                check(f"{name}: degree 1 along the rulings", bs.VDegree() == 1, f"({bs.UDegree()}, {bs.VDegree()})")
+    from OCP.StlAPI import StlAPI_Reader
+    from OCP.TopoDS import TopoDS_Shape
+
+    path = os.path.join(folder, "surface.stl")
+    data = open(path, "rb").read()
+    count = struct.unpack("<I", data[80:84])[0]
+    check(f"surface.stl: {len(data)} bytes = 84 + 50 * {count}", len(data) == 84 + 50 * count and count > 0)
+    shape = TopoDS_Shape()
+    ok = StlAPI_Reader().Read(shape, path)
+    check(f"surface.stl: StlAPI_Reader reads {len(faces_of(shape)) if ok else 0} triangles", ok and len(faces_of(shape)) == count)
+
+    outline = report["outline"]
+    n = len(outline)
+    want_area = 0.5 * sum(outline[k][0] * outline[(k + 1) % n][1] - outline[(k + 1) % n][0] * outline[k][1] for k in range(n))
+    check("report: outline counter-clockwise", want_area > 0, f"signed area {want_area!r}")
+    want_perimeter = sum(math.dist(outline[k], outline[(k + 1) % n]) for k in range(n))
+    doc = ezdxf.readfile(os.path.join(folder, "flat.dxf"))
+    auditor = doc.audit()
+    check(f"flat.dxf: ezdxf audit ({doc.dxfversion})", not auditor.has_errors and doc.dxfversion == "AC1009",
+          f"{len(auditor.errors)} error(s), {len(auditor.fixes)} fix(es)")
+    msp = doc.modelspace()
+    cut = [e for e in msp if e.dxf.layer == "CUT" and e.dxftype() == "POLYLINE"]
+    check("flat.dxf: one closed CUT polyline", len(cut) == 1 and cut[0].is_closed)
+    if cut:
+        pts = [(v.dxf.location.x, v.dxf.location.y) for v in cut[0].vertices]
+        m = len(pts)
+        area = 0.5 * sum(pts[k][0] * pts[(k + 1) % m][1] - pts[(k + 1) % m][0] * pts[k][1] for k in range(m))
+        perimeter = sum(math.dist(pts[k], pts[(k + 1) % m]) for k in range(m))
+        check(f"flat.dxf: CUT area {area!r} = the report outline's", abs(area - want_area) <= 1e-12 * abs(want_area))
+        check(f"flat.dxf: CUT perimeter {perimeter!r} = the report outline's", abs(perimeter - want_perimeter) <= 1e-12 * want_perimeter)
+        rel = abs(abs(area) - report["area_flat"]) / report["area_flat"]
+        check(f"flat.dxf: CUT area within the chord tolerance of area_flat {report['area_flat']!r}", rel <= 1e-5, f"relative {rel:.2g}")
+        rel = abs(sum(report["boundary_lengths_flat"]) - perimeter) / perimeter
+        check("flat.dxf: CUT perimeter = the flat boundary lengths", rel <= 1e-5, f"relative {rel:.2g}")
+    layers = {e.dxf.layer for e in msp}
+    check(f"flat.dxf: layers {sorted(layers)}", "CUT" in layers and ("RULING" in layers or "BEND" in layers))
+    root = ET.parse(os.path.join(folder, "flat.svg")).getroot()
+    check("flat.svg: well-formed SVG", root.tag.endswith("svg") and root.get("width", "").endswith("mm"), str(root.attrib.get("width")))
+
+
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--unroll":
+        check_unroll(sys.argv[2], sys.argv[3])
+        print(f"readback: {len(PASSED)} passed, {len(FAILED)} failed")
+        return 1 if FAILED else 0
     if len(sys.argv) != 2:
         print(__doc__)
         return 2
