@@ -880,6 +880,58 @@ pub enum UnrollDefect {
         /// The tolerance it was compared with.
         tolerance: f64,
     },
+    /// The surface is not a single ruled strip of degrees (p, 1) with two
+    /// control columns (the rows u₀ and u₁).
+    Shape {
+        /// The degrees (p, q) found.
+        degrees: (usize, usize),
+        /// The number of control columns found.
+        columns: usize,
+    },
+    /// The ruling at t passes through infinity: a row point at infinity,
+    /// or weights of opposite signs at its two ends.
+    RulingAtInfinity {
+        /// The parameter of the ruling.
+        t: f64,
+    },
+    /// The rows meet at t: a ruling of length at most 1e-13 of the size,
+    /// or rows that cross near t (the ruling reverses: the patch pinches
+    /// to a point).
+    RulingCollapsed {
+        /// The parameter of the ruling.
+        t: f64,
+    },
+    /// No tangent plane along the ruling at t: both rows are tangent to it
+    /// there (or stand still).
+    NoTangentPlane {
+        /// The parameter of the ruling.
+        t: f64,
+    },
+    /// The ruling at t has its point of regression at u on the patch
+    /// (u ∈ [u₀, u₁]): the patch reaches its line of regression, where the
+    /// surface folds back, and that was refused.
+    ReachesRegression {
+        /// The parameter of the ruling.
+        t: f64,
+        /// The surface parameter u of its point of regression.
+        u: f64,
+    },
+    /// A row jumps at the knot t (an inner knot of multiplicity p + 1):
+    /// the strip falls apart there.
+    Disconnected {
+        /// The knot.
+        t: f64,
+        /// The jump relative to the size of the part.
+        gap: f64,
+    },
+    /// The integration step at t cannot reach the tolerance in 40
+    /// bisections (a singular integrand).
+    IntegrationStalled {
+        /// The start of the step.
+        t: f64,
+        /// The error estimate reached, relative to the size of the part.
+        estimate: f64,
+    },
 }
 
 impl fmt::Display for UnrollDefect {
@@ -888,6 +940,33 @@ impl fmt::Display for UnrollDefect {
             UnrollDefect::NotDevelopable { defect, tolerance } => write!(
                 f,
                 "not developable: defect {defect:e} exceeds the tolerance {tolerance:e}"
+            ),
+            UnrollDefect::Shape { degrees, columns } => write!(
+                f,
+                "not a (p, 1) strip with two control columns: degrees ({}, {}), {columns} columns (transpose a (1, q) surface first)",
+                degrees.0, degrees.1
+            ),
+            UnrollDefect::RulingAtInfinity { t } => {
+                write!(f, "the ruling at t = {t} passes through infinity")
+            }
+            UnrollDefect::RulingCollapsed { t } => {
+                write!(f, "the rows meet at t = {t} (a ruling of length zero)")
+            }
+            UnrollDefect::NoTangentPlane { t } => write!(
+                f,
+                "no tangent plane along the ruling at t = {t} (both rows tangent to it)"
+            ),
+            UnrollDefect::ReachesRegression { t, u } => write!(
+                f,
+                "the patch reaches its line of regression: the ruling at t = {t} has its point of regression at u = {u}"
+            ),
+            UnrollDefect::Disconnected { t, gap } => write!(
+                f,
+                "a row jumps at the knot t = {t} (by {gap:e} of the part size)"
+            ),
+            UnrollDefect::IntegrationStalled { t, estimate } => write!(
+                f,
+                "the integration stalls at t = {t} (error estimate {estimate:e} of the part size)"
             ),
         }
     }

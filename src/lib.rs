@@ -129,6 +129,7 @@ pub use surface::{
     CartesianPartials, Edge, EdgeContact, Mesh, RationalSurface, ToTensorProduct,
     developability_defect,
 };
+pub use unroll::{FlatPattern, Isometry, RegressionContact, UnrollOptions, unroll};
 
 /// Everything a program that uses the crate needs in scope: the types, and
 /// the traits whose methods they carry ([`RationalCurve`], [`PointCurve`],
@@ -146,13 +147,13 @@ pub mod prelude {
     pub use crate::{
         BSplineCurve, BezierCurve, Bisector, ConnectOptions, Connection, Continuity, Conversion,
         CurveForm, DevelopableKind, DualBSpline, DualBezier, Edge, Element, Envelope,
-        EnvelopeFrame, EnvelopeJet, Error, FrameChoice, G2Continuation, HermiteEnd, KnotVector,
-        Line, Mesh, Orientation, OsculatingConics, Plane, PlaneCurve, Point, PointCurve,
-        PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier, RationalCurve,
-        RationalSurface, ReducedPatch, ScalarBezier, Smoothness, ToTensorProduct, TraceEnd,
-        TraceOptions, connect, contact_order, developability_defect, direct_patch,
-        geometric_continuity, hermite_g1, hermite_g2, hermite_g2_cubic, is_closed, orient_planes,
-        osculant_contact, plane_of, to_tensor_product_reduced, to_tensor_product_reduced_with,
-        trimmed_patch, wedge,
+        EnvelopeFrame, EnvelopeJet, Error, FlatPattern, FrameChoice, G2Continuation, HermiteEnd,
+        KnotVector, Line, Mesh, Orientation, OsculatingConics, Plane, PlaneCurve, Point,
+        PointCurve, PointCurveDevelopables, Projectivity, RationalBSpline, RationalBezier,
+        RationalCurve, RationalSurface, ReducedPatch, ScalarBezier, Smoothness, ToTensorProduct,
+        TraceEnd, TraceOptions, UnrollOptions, connect, contact_order, developability_defect,
+        direct_patch, geometric_continuity, hermite_g1, hermite_g2, hermite_g2_cubic, is_closed,
+        orient_planes, osculant_contact, plane_of, to_tensor_product_reduced,
+        to_tensor_product_reduced_with, trimmed_patch, unroll, wedge,
     };
 }

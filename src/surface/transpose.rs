@@ -127,7 +127,7 @@ impl RationalSurface {
     /// moved to unit size about the origin; the defect of the net itself
     /// when it has no finite control point, or when the moved net would
     /// not be finite (coordinates beyond about 1e300 only).
-    pub(super) fn unit_size_defect(&self) -> Result<f64, Error> {
+    pub(crate) fn unit_size_defect(&self) -> Result<f64, Error> {
         let Some((lo, hi)) = self.cartesian_bounds() else {
             return self.developability_defect();
         };

@@ -29,3 +29,4 @@ mod projective;
 #[cfg(feature = "serde")]
 mod serde;
 mod surface;
+mod unroll;
