@@ -225,10 +225,13 @@ mod converted {
         }
     }
 
-    /// The isometry bound of random conversions. Measured on the first
-    /// few hundred cases: length and area ≤ 2e-15, angle ≤ 3e-14 (a few
-    /// ulps of the rows' quotient rule, amplified near small weights); the
-    /// bound leaves room for rarer, worse-conditioned patches.
+    /// The isometry bound of random conversions. Measured on 17 random
+    /// B-spline patches (degree 2–4, 150–1,000 strip evaluations each):
+    /// length ≤ 1.3e-15, area ≤ 1.2e-15, angle ≤ 2.9e-14 rad (a few ulps of
+    /// the rows' quotient rule, amplified near small weights). The bound
+    /// 1e-10 has not been tightened to a measured floor over many cases:
+    /// worse-conditioned patches (rows that nearly meet) are rarer and
+    /// were not surveyed.
     const ISOMETRY: f64 = 1e-10;
 
     fn check_isometry(s: &RationalSurface) -> Result<(), TestCaseError> {
