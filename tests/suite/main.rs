@@ -32,3 +32,4 @@ mod projective;
 #[cfg(feature = "serde")]
 mod serde;
 mod surface;
+mod unroll;
