@@ -142,7 +142,9 @@ pub use surface::{
     CartesianPartials, Edge, EdgeContact, Mesh, RationalSurface, ToTensorProduct,
     developability_defect,
 };
-pub use unroll::{FlatPattern, Isometry, RegressionContact, UnrollOptions, unroll};
+pub use unroll::{
+    FlatPattern, Isometry, RegressionContact, UnrollOptions, unroll, unroll_developable,
+};
 
 /// Everything a program that uses the crate needs in scope: the types, and
 /// the traits whose methods they carry ([`RationalCurve`], [`PointCurve`],

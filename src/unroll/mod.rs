@@ -15,12 +15,14 @@
 //! [Pottmann & Farin 1995]: https://doi.org/10.1016/0167-8396(94)00031-M
 
 mod drawing;
+mod dual;
 mod isometry;
 mod options;
 mod pattern;
 mod quadrature;
 mod strip;
 
+pub use dual::unroll_developable;
 pub use isometry::Isometry;
 pub use options::UnrollOptions;
 pub use pattern::{FlatPattern, RegressionContact, unroll};
