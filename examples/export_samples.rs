@@ -25,6 +25,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use developable::prelude::*;
+use developable::write_iges_with_curves;
 use glam::{DVec2, DVec3, DVec4};
 use serde_json::{Value, json};
 
@@ -82,6 +83,47 @@ fn run(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
     step.insert("all.stp".to_string(), figures_all.clone());
     iges.insert("all.igs".to_string(), figures_all);
 
+    // A surface with two curves (entity 126): a quarter circle (rational
+    // quadratic) and a rational cubic B-spline. (OpenCASCADE splits a curve
+    // at its C⁰ knots, e.g. the double knots of the 9-point NURBS circle,
+    // into several edges: the samples have none.)
+    let w = std::f64::consts::FRAC_1_SQRT_2;
+    let circle = BSplineCurve::from_weighted(
+        KnotVector::bezier(2)?,
+        &[
+            DVec3::new(10.0, 0.0, 5.0),
+            DVec3::new(10.0, 10.0, 5.0),
+            DVec3::new(0.0, 10.0, 5.0),
+        ],
+        &[1.0, w, 1.0],
+    )?;
+    let cubic = BSplineCurve::from_weighted(
+        KnotVector::new(3, vec![0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0])?,
+        &[
+            DVec3::new(0.0, 0.0, 0.0),
+            DVec3::new(5.0, 8.0, 1.0),
+            DVec3::new(10.0, -3.0, 2.0),
+            DVec3::new(15.0, 4.0, 0.5),
+            DVec3::new(20.0, 0.0, 0.0),
+        ],
+        &[1.0, 0.5, 2.0, 1.0, 1.0],
+    )?;
+    let curves = [circle, cubic];
+    fs::write(
+        dir.join("curves.igs"),
+        write_iges_with_curves(
+            std::slice::from_ref(&surfaces[3].1),
+            &curves,
+            &IgesOptions::default(),
+        )?,
+    )?;
+    let iges_curves = json!({
+        "curves.igs": {
+            "faces": 1,
+            "curves": curves.iter().map(curve_figures).collect::<Vec<_>>(),
+        }
+    });
+
     let mesh = surfaces[3].1.tessellate(24, 4)?;
     let mut binary = Vec::new();
     mesh.write_stl_binary(&mut binary)?;
@@ -125,14 +167,15 @@ fn run(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
             }),
         );
     }
-    let expected = json!({"step": step, "iges": iges, "stl": stl, "dxf": dxf});
+    let expected =
+        json!({"step": step, "iges": iges, "iges_curves": iges_curves, "stl": stl, "dxf": dxf});
     fs::write(
         dir.join("expected.json"),
         serde_json::to_string_pretty(&expected)?,
     )?;
     println!(
         "wrote {} files and expected.json to {}",
-        2 * surfaces.len() + 8,
+        2 * surfaces.len() + 9,
         dir.display()
     );
     Ok(())
@@ -210,6 +253,20 @@ fn figures(s: &RationalSurface) -> Result<Value, Error> {
         "mults_u": du.iter().map(|k| k.1).collect::<Vec<_>>(),
         "negative_weights_given": s.weights().iter().flatten().any(|&w| w < 0.0),
     }))
+}
+
+/// What entity 126 of a curve holds: degree, Cartesian poles, weights,
+/// distinct knots and multiplicities.
+fn curve_figures(c: &BSplineCurve) -> Value {
+    let v = c.control_vectors();
+    let k = c.knot_vector().distinct();
+    json!({
+        "degree": c.degree(),
+        "poles": v.iter().map(|p| (p.truncate() / p.w).to_array()).collect::<Vec<_>>(),
+        "weights": v.iter().map(|p| p.w).collect::<Vec<_>>(),
+        "knots": k.iter().map(|k| k.0).collect::<Vec<_>>(),
+        "mults": k.iter().map(|k| k.1).collect::<Vec<_>>(),
+    })
 }
 
 /// The sample drawings by file name.

@@ -7,6 +7,8 @@ other programs and checks it against OUTDIR/expected.json:
   Geom_BSplineSurface, degrees, poles, weights, knots and multiplicities
   (STEP bit-exact; IGES: the largest difference is printed and must be 0
   too), BRepCheck_Analyzer valid;
+* IGES curves (entity 126): each a free edge whose Geom_BSplineCurve has
+  our degree, poles, weights and knots bit for bit;
 * STL: size 84 + 50 n (binary) and facet count (ASCII), read by
   OpenCASCADE's StlAPI_Reader as well;
 * DXF with ezdxf: audit without errors, the layers, the CUT outline closed
@@ -136,6 +138,53 @@ def check_cad(path, kind, surfaces):
         check(f"{name} face {k}: Geom_BSplineSurface", bs is not None, str(kind_of))
         if bs is not None:
             compare_surface(f"{name} face {k}", bs, want)
+
+
+def check_iges_curves(path, want):
+    """An IGES file with surfaces and curves (entity 126): the faces, and
+    each curve read as an edge outside the faces whose curve is a
+    Geom_BSplineCurve with our degree, poles, weights, knots."""
+    from OCP.BRep import BRep_Tool
+    from OCP.GeomAbs import GeomAbs_BSplineCurve
+    from OCP.GeomAdaptor import GeomAdaptor_Curve
+    from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    name = os.path.basename(path)
+    shape = read_cad(path, "iges")
+    if shape is None:
+        return
+    check(f"{name}: {len(faces_of(shape))} face(s)", len(faces_of(shape)) == want["faces"])
+    edges = []
+    explorer = TopExp_Explorer(shape, TopAbs_EDGE, TopAbs_FACE)
+    while explorer.More():
+        edges.append(TopoDS.Edge(explorer.Current()))
+        explorer.Next()
+    check(f"{name}: {len(edges)} free edge(s)", len(edges) == len(want["curves"]), f"expected {len(want['curves'])}")
+    for k, (edge, w) in enumerate(zip(edges, want["curves"])):
+        curve = BRep_Tool.Curve_s(edge, 0.0, 1.0)
+        adaptor = GeomAdaptor_Curve(curve)
+        ok = adaptor.GetType() == GeomAbs_BSplineCurve
+        check(f"{name} curve {k}: Geom_BSplineCurve", ok, str(adaptor.GetType()))
+        if not ok:
+            continue
+        bs = adaptor.BSpline()
+        n = bs.NbPoles()
+        poles = [(bs.Pole(i + 1).X(), bs.Pole(i + 1).Y(), bs.Pole(i + 1).Z()) for i in range(n)]
+        weights = [bs.Weight(i + 1) for i in range(n)]
+        knots = [bs.Knot(i + 1) for i in range(bs.NbKnots())]
+        mults = [bs.Multiplicity(i + 1) for i in range(bs.NbKnots())]
+        same = (
+            bs.Degree() == w["degree"]
+            and poles == [tuple(p) for p in w["poles"]]
+            and weights == w["weights"]
+            and knots == w["knots"]
+            and mults == w["mults"]
+        )
+        diff = max((abs(a - b) for p, q in zip(poles, w["poles"]) for a, b in zip(p, q)), default=float("inf"))
+        check(f"{name} curve {k}: degree, poles, weights, knots bit-exact", same,
+              f"degree {bs.Degree()}, {n} poles, max |pole diff| {diff:.3g}")
 
 
 def check_stl(path, want):
@@ -270,6 +319,8 @@ def main():
     for kind in ("step", "iges"):
         for name, surfaces in expected[kind].items():
             check_cad(os.path.join(folder, name), kind, surfaces)
+    for name, want in expected.get("iges_curves", {}).items():
+        check_iges_curves(os.path.join(folder, name), want)
     for name, want in expected["stl"].items():
         check_stl(os.path.join(folder, name), want)
     for name, want in expected["dxf"].items():

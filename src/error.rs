@@ -1008,6 +1008,17 @@ pub enum ExportDefect {
         /// Index in the u-direction.
         j: usize,
     },
+    /// Control point i of curve `curve` (its index in the slice given) has
+    /// a weight that is not positive, or lies at infinity: IGES entity 126
+    /// needs positive weights and finite points.
+    CurveControlPoint {
+        /// Index of the curve in the slice given.
+        curve: usize,
+        /// Index of the control point.
+        i: usize,
+        /// Its weight.
+        weight: f64,
+    },
     /// No surface to write (a STEP shell or IGES file needs at least one).
     NoSurfaces,
     /// A STEP file that is not ISO 10303-21 text (or has no DATA section):
@@ -1073,6 +1084,10 @@ impl fmt::Display for ExportDefect {
             ExportDefect::ControlPointAtInfinity { surface, i, j } => write!(
                 f,
                 "control point ({i}, {j}) of surface {surface} lies at infinity (its weight is too small)"
+            ),
+            ExportDefect::CurveControlPoint { curve, i, weight } => write!(
+                f,
+                "control point {i} of curve {curve} has weight {weight:e}: IGES needs positive weights and finite points"
             ),
             ExportDefect::NoSurfaces => write!(f, "no surface to write"),
             ExportDefect::StepSyntax { line } => {

@@ -132,7 +132,7 @@ pub use error::{
 };
 pub use export::{
     Drawing, IgesOptions, Label, Layer, MAX_WEIGHT_REFINEMENTS, Polyline, StepOptions,
-    exchange_net, read_step, write_dxf, write_iges, write_step, write_svg,
+    exchange_net, read_step, write_dxf, write_iges, write_iges_with_curves, write_step, write_svg,
 };
 pub use projective::{
     DEPENDENCE_TOLERANCE, Element, INCIDENCE_TOLERANCE, Line, Plane, Point, Projectivity,

@@ -1,4 +1,5 @@
-//! IGES 5.3 files of rational B-spline surfaces (entity 128).
+//! IGES 5.3 files of rational B-spline surfaces (entity 128) and curves
+//! (entity 126).
 
 use std::fmt::Write as _;
 
@@ -8,7 +9,7 @@ use super::number::real;
 use super::prepare::exchange_net;
 use super::step::cartesian_net;
 use crate::error::{Argument, ExportDefect};
-use crate::{Error, RationalSurface};
+use crate::{BSplineCurve, CurveForm, Error, PointCurve, RationalCurve, RationalSurface};
 
 /// The longest text field of the global section (so that every field fits
 /// one 72-column record with its Hollerith prefix).
@@ -85,7 +86,43 @@ impl Default for IgesOptions {
 /// assert!(text.contains("0.7071067811865476,"));
 /// ```
 pub fn write_iges(surfaces: &[RationalSurface], options: &IgesOptions) -> Result<String, Error> {
-    if surfaces.is_empty() {
+    write_iges_with_curves(surfaces, &[], options)
+}
+
+/// [`write_iges`] with rational B-spline curves as well: one entity 126 per
+/// curve after the surfaces' entities 128 (a flat outline, a boundary, a
+/// line of regression), each with its knots, weights and control points
+/// as the curve holds them, and its parameter range.
+///
+/// ```text
+/// 126, K, M, 0, closed, 0, 0, T(−M) … T(N + M), W(0) … W(K), X₀, Y₀, Z₀ … , V(0), V(1), 0, 0, 1
+/// K = n − 1 (n control points), M = degree, closed = 1 when C(V(0)) = C(V(1))
+/// ```
+///
+/// Errors: [`ExportDefect::NoSurfaces`] when both slices are empty; a
+/// curve's weight that is not positive or a control point at infinity
+/// ([`ExportDefect::CurveControlPoint`]; a curve whose weights are all
+/// negative is written with them negated, the same curve); the errors of
+/// [`write_iges`].
+///
+/// ```
+/// use developable::prelude::*;
+/// use developable::{IgesOptions, write_iges_with_curves};
+/// use glam::DVec3;
+/// let circle = BSplineCurve::ellipse(DVec3::ZERO, DVec3::X, DVec3::Y).unwrap();
+/// let text = write_iges_with_curves(&[], &[circle], &IgesOptions::default()).unwrap();
+/// assert!(text.lines().all(|l| l.len() == 80));
+/// // One entity 126 (two D records), closed (PROP2 = 1), with the weight √½.
+/// assert!(text.lines().any(|l| l.starts_with("     126") && &l[72..73] == "D"));
+/// assert!(text.contains("126,8,2,0,1,0,0,"));
+/// assert!(text.contains("0.7071067811865476,"));
+/// ```
+pub fn write_iges_with_curves(
+    surfaces: &[RationalSurface],
+    curves: &[BSplineCurve],
+    options: &IgesOptions,
+) -> Result<String, Error> {
+    if surfaces.is_empty() && curves.is_empty() {
         return Err(Error::Export(ExportDefect::NoSurfaces));
     }
     let mut nets = Vec::with_capacity(surfaces.len());
@@ -94,9 +131,14 @@ pub fn write_iges(surfaces: &[RationalSurface], options: &IgesOptions) -> Result
         let points = cartesian_net(&e, k)?;
         nets.push((e, points));
     }
+    let mut polygons = Vec::with_capacity(curves.len());
+    for (k, c) in curves.iter().enumerate() {
+        polygons.push(curve_polygon(c, k)?);
+    }
     let (lo, hi) = nets
         .iter()
         .flat_map(|(_, p)| p.iter().flatten())
+        .chain(polygons.iter().flat_map(|(p, _)| p.iter()))
         .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
             (lo.min(*p), hi.max(*p))
         });
@@ -175,9 +217,20 @@ pub fn write_iges(surfaces: &[RationalSurface], options: &IgesOptions) -> Result
     let mut directory = String::new();
     let mut parameters = String::new();
     let mut p_line = 1;
-    for (k, (s, points)) in nets.iter().enumerate() {
+    let entities: Vec<(usize, Vec<String>)> = nets
+        .iter()
+        .map(|(s, points)| (128, entity_128(s, points)))
+        .chain(
+            curves
+                .iter()
+                .zip(&polygons)
+                .map(|(c, (points, weights))| (126, entity_126(c, points, weights))),
+        )
+        .collect();
+    for (k, (kind, fields)) in entities.iter().enumerate() {
+        let kind = *kind;
         let de = 2 * k + 1;
-        let lines = records(&entity_128(s, points), 64);
+        let lines = records(fields, 64);
         for line in &lines {
             let _ = writeln!(parameters, "{line:<64} {de:>7}P{p_line:>7}");
             p_line += 1;
@@ -186,12 +239,12 @@ pub fn write_iges(surfaces: &[RationalSurface], options: &IgesOptions) -> Result
         let _ = writeln!(
             directory,
             "{:>8}{first:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}D{de:>7}",
-            128, 0, 0, 0, 0, 0, 0, "00000000"
+            kind, 0, 0, 0, 0, 0, 0, "00000000"
         );
         let _ = writeln!(
             directory,
             "{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}D{:>7}",
-            128,
+            kind,
             0,
             0,
             lines.len(),
@@ -210,12 +263,68 @@ pub fn write_iges(surfaces: &[RationalSurface], options: &IgesOptions) -> Result
         "S{:>7}G{:>7}D{:>7}P{:>7}{:40}T{:>7}",
         1,
         g.len(),
-        2 * nets.len(),
+        2 * entities.len(),
         p_line - 1,
         "",
         1
     );
     Ok(out)
+}
+
+/// The Cartesian control points and positive weights of curve k (all
+/// weights negative: negated, the same curve).
+fn curve_polygon(c: &BSplineCurve, k: usize) -> Result<(Vec<DVec3>, Vec<f64>), Error> {
+    let v = c.control_vectors();
+    let sign = if v.iter().all(|p| p.w < 0.0) {
+        -1.0
+    } else {
+        1.0
+    };
+    let mut points = Vec::with_capacity(v.len());
+    let mut weights = Vec::with_capacity(v.len());
+    for (i, p) in v.iter().enumerate() {
+        // + 0 turns −0 (from a negative weight) into 0.
+        let (w, x) = (sign * p.w, p.truncate() / p.w + DVec3::ZERO);
+        if !(w > 0.0 && w.is_finite() && x.is_finite()) {
+            return Err(Error::Export(ExportDefect::CurveControlPoint {
+                curve: k,
+                i,
+                weight: sign * p.w,
+            }));
+        }
+        points.push(x);
+        weights.push(w);
+    }
+    Ok((points, weights))
+}
+
+/// The parameters of entity 126 for a curve with its Cartesian control
+/// points and positive weights.
+fn entity_126(c: &BSplineCurve, points: &[DVec3], weights: &[f64]) -> Vec<String> {
+    let (t0, t1) = c.domain();
+    let closed = match (c.point(t0), c.point(t1)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    let mut v: Vec<String> = vec![
+        126,
+        points.len() - 1,
+        c.degree(),
+        0,
+        usize::from(closed),
+        0,
+        0,
+    ]
+    .into_iter()
+    .map(|k| k.to_string())
+    .collect();
+    v.extend(c.knot_vector().knots().iter().map(|k| real(*k)));
+    v.extend(weights.iter().map(|w| real(*w)));
+    for p in points {
+        v.extend([real(p.x), real(p.y), real(p.z)]);
+    }
+    v.extend([real(t0), real(t1), real(0.0), real(0.0), real(1.0)]);
+    v
 }
 
 /// The parameters of entity 128 for a net in exchange form.
@@ -264,6 +373,55 @@ fn records(fields: &[String], width: usize) -> Vec<String> {
 mod tests {
     use super::*;
     use glam::DVec4;
+
+    #[test]
+    fn curves_need_positive_weights_and_keep_their_figures() {
+        let knots = crate::KnotVector::bezier(2).unwrap();
+        let mixed = BSplineCurve::new(
+            knots.clone(),
+            vec![
+                DVec4::new(0.0, 0.0, 0.0, 1.0),
+                DVec4::new(-1.0, -1.0, 0.0, -1.0),
+                DVec4::new(2.0, 0.0, 0.0, 1.0),
+            ],
+        )
+        .unwrap();
+        assert!(matches!(
+            write_iges_with_curves(&[], &[mixed], &IgesOptions::default()),
+            Err(Error::Export(ExportDefect::CurveControlPoint {
+                curve: 0,
+                i: 1,
+                ..
+            }))
+        ));
+        // All weights negative: the same curve, written with them negated.
+        let negated = BSplineCurve::new(
+            knots,
+            vec![
+                DVec4::new(0.0, 0.0, 0.0, -1.0),
+                DVec4::new(-0.5, -0.5, 0.0, -0.5),
+                DVec4::new(-2.0, 0.0, 0.0, -1.0),
+            ],
+        )
+        .unwrap();
+        let text = write_iges_with_curves(&[], &[negated], &IgesOptions::default()).unwrap();
+        let data: String = text
+            .lines()
+            .filter(|l| &l[72..73] == "P")
+            .map(|l| l[..64].trim_end())
+            .collect();
+        assert!(
+            data.starts_with(
+                "126,2,2,0,0,0,0,0.,0.,0.,1.,1.,1.,1.,0.5,1.,0.,0.,0.,1.,1.,0.,2.,0.,0.,"
+            ),
+            "{data}"
+        );
+        assert!(text.lines().all(|l| l.len() == 80));
+        assert!(matches!(
+            write_iges_with_curves(&[], &[], &IgesOptions::default()),
+            Err(Error::Export(ExportDefect::NoSurfaces))
+        ));
+    }
 
     fn cylinder() -> RationalSurface {
         let w = std::f64::consts::FRAC_1_SQRT_2;

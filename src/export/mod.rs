@@ -11,7 +11,7 @@
 //!   `SHELL_BASED_SURFACE_MODEL` with the product chain and millimetre units;
 //!   the reader reads back that subset bit for bit;
 //! * [`write_iges`] ([`IgesOptions`]): entity 128 per surface, 80-column
-//!   records;
+//!   records; [`write_iges_with_curves`] adds entity 126 per curve;
 //! * [`Mesh::write_stl_binary`](crate::Mesh::write_stl_binary) and
 //!   [`Mesh::write_stl_ascii`](crate::Mesh::write_stl_ascii);
 //! * [`Drawing`] (polylines by [`Layer`], labels) and its writers
@@ -34,6 +34,6 @@ mod step;
 mod stl;
 
 pub use drawing::{Drawing, Label, Layer, Polyline, write_dxf, write_svg};
-pub use iges::{IgesOptions, write_iges};
+pub use iges::{IgesOptions, write_iges, write_iges_with_curves};
 pub use prepare::{MAX_WEIGHT_REFINEMENTS, exchange_net};
 pub use step::{StepOptions, read_step, write_step};
