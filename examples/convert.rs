@@ -21,6 +21,10 @@ use developable::prelude::*;
 use glam::DVec4;
 use serde::{Deserialize, Serialize};
 
+#[path = "shared/dual_input.rs"]
+mod dual_input;
+use dual_input::{DevelopableInput, build, planes};
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Input {
@@ -28,18 +32,6 @@ struct Input {
     reference_planes: [[f64; 4]; 2],
     #[serde(default)]
     samples: Vec<f64>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct DevelopableInput {
-    degree: usize,
-    #[serde(default)]
-    knots: Option<Vec<f64>>,
-    #[serde(alias = "control_planes")]
-    control: Vec<[f64; 4]>,
-    #[serde(default, alias = "frame_planes")]
-    frames: Option<Vec<[f64; 4]>>,
 }
 
 #[derive(Serialize)]
@@ -77,46 +69,6 @@ struct SampleOutput {
     generator: [[f64; 4]; 2],
     #[serde(skip_serializing_if = "Option::is_none")]
     regression_point: Option<[f64; 4]>,
-}
-
-fn planes(v: &[[f64; 4]], what: &str) -> Result<Vec<Plane>, String> {
-    v.iter()
-        .enumerate()
-        .map(|(i, p)| {
-            Plane::from_homogeneous(DVec4::from_array(*p)).map_err(|e| format!("{what} {i}: {e}"))
-        })
-        .collect()
-}
-
-/// The developable as one dual B-spline: a Bézier developable is the
-/// one-span B-spline over the knots [0^{m+1}, 1^{m+1}], and converts to
-/// the same Bézier patch.
-fn build(d: &DevelopableInput) -> Result<DualBSpline, String> {
-    let control = planes(&d.control, "control plane")?;
-    let frames = d
-        .frames
-        .as_ref()
-        .map(|f| planes(f, "frame plane"))
-        .transpose()?;
-    let e = |e: Error| e.to_string();
-    let knots = match &d.knots {
-        None => {
-            if control.len().checked_sub(1) != Some(d.degree) {
-                return Err(format!(
-                    "a Bézier developable of degree {} needs degree + 1 control planes, found {}",
-                    d.degree,
-                    control.len()
-                ));
-            }
-            KnotVector::bezier(d.degree).map_err(e)?
-        }
-        Some(knots) => KnotVector::new(d.degree, knots.clone()).map_err(e)?,
-    };
-    match frames {
-        Some(f) => DualBSpline::from_frames(knots, &control, &f),
-        None => DualBSpline::from_elements(knots, &control),
-    }
-    .map_err(e)
 }
 
 /// The coordinates of a control vector, as they are: flipping the sign of

@@ -29,6 +29,10 @@ use developable::{
 use glam::{DVec2, DVec4};
 use serde::{Deserialize, Serialize};
 
+#[path = "shared/dual_input.rs"]
+mod dual_input;
+use dual_input::{DevelopableInput, build, planes};
+
 /// A `convert` input document.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -40,18 +44,6 @@ struct DualInput {
     _samples: Vec<f64>,
     #[serde(default)]
     rulings_per_span: Option<usize>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct DevelopableInput {
-    degree: usize,
-    #[serde(default)]
-    knots: Option<Vec<f64>>,
-    #[serde(alias = "control_planes")]
-    control: Vec<[f64; 4]>,
-    #[serde(default, alias = "frame_planes")]
-    frames: Option<Vec<[f64; 4]>>,
 }
 
 /// `{"surface": …}` as `convert` writes it.
@@ -91,45 +83,12 @@ struct IsometryReport {
     angle: f64,
 }
 
-fn planes(v: &[[f64; 4]], what: &str) -> Result<Vec<Plane>, String> {
-    v.iter()
-        .enumerate()
-        .map(|(i, p)| {
-            Plane::from_homogeneous(DVec4::from_array(*p)).map_err(|e| format!("{what} {i}: {e}"))
-        })
-        .collect()
-}
-
 /// The developable's (2m − 2, 1) patch, converted as `convert` does (a
 /// patch holding its cuspidal edge is converted too: the unrolling then
 /// refuses it with the figures).
 fn converted(input: &DualInput) -> Result<RationalSurface, String> {
     let e = |e: Error| e.to_string();
-    let d = &input.developable;
-    let control = planes(&d.control, "control plane")?;
-    let frames = d
-        .frames
-        .as_ref()
-        .map(|f| planes(f, "frame plane"))
-        .transpose()?;
-    let knots = match &d.knots {
-        None => {
-            if control.len().checked_sub(1) != Some(d.degree) {
-                return Err(format!(
-                    "a Bézier developable of degree {} needs degree + 1 control planes, found {}",
-                    d.degree,
-                    control.len()
-                ));
-            }
-            KnotVector::bezier(d.degree).map_err(e)?
-        }
-        Some(knots) => KnotVector::new(d.degree, knots.clone()).map_err(e)?,
-    };
-    let u = match frames {
-        Some(f) => DualBSpline::from_frames(knots, &control, &f),
-        None => DualBSpline::from_elements(knots, &control),
-    }
-    .map_err(e)?;
+    let u = build(&input.developable)?;
     let refs = planes(&input.reference_planes, "reference plane")?;
     let options = Conversion {
         allow_cuspidal_edge: true,

@@ -837,21 +837,7 @@ mod tests {
     use super::*;
     use glam::DVec4;
 
-    fn cylinder() -> RationalSurface {
-        let w = std::f64::consts::FRAC_1_SQRT_2;
-        let col = |x: f64, y: f64, c: f64| {
-            vec![
-                DVec4::new(c * x, c * y, 0.0, c),
-                DVec4::new(c * x, c * y, 3.0 * c, c),
-            ]
-        };
-        RationalSurface::from_bezier_net(vec![
-            col(2.0, 0.0, 1.0),
-            col(2.0, 2.0, w),
-            col(0.0, 2.0, 1.0),
-        ])
-        .unwrap()
-    }
+    use crate::fixtures::quarter_cylinder as cylinder;
 
     #[test]
     fn records_are_well_formed() {

@@ -158,23 +158,9 @@ fn invalid(e: Error) -> io::Error {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::RationalSurface;
-    use glam::DVec4;
 
     fn cylinder_mesh() -> Mesh {
-        let w = std::f64::consts::FRAC_1_SQRT_2;
-        let col = |x: f64, y: f64, c: f64| {
-            vec![
-                DVec4::new(c * x, c * y, 0.0, c),
-                DVec4::new(c * x, c * y, 3.0 * c, c),
-            ]
-        };
-        let s = RationalSurface::from_bezier_net(vec![
-            col(2.0, 0.0, 1.0),
-            col(2.0, 2.0, w),
-            col(0.0, 2.0, 1.0),
-        ])
-        .unwrap();
+        let s = crate::fixtures::quarter_cylinder();
         s.tessellate(7, 3).unwrap()
     }
 

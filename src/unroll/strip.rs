@@ -298,21 +298,7 @@ fn row_jet(row: &crate::BezierCurve, s: f64, h: f64, t: f64) -> Result<(DVec3, D
 mod tests {
     use super::*;
 
-    fn quarter_cylinder() -> RationalSurface {
-        let w = std::f64::consts::FRAC_1_SQRT_2;
-        let col = |x: f64, y: f64, c: f64| {
-            vec![
-                DVec4::new(c * x, c * y, 0.0, c),
-                DVec4::new(c * x, c * y, 3.0 * c, c),
-            ]
-        };
-        RationalSurface::from_bezier_net(vec![
-            col(2.0, 0.0, 1.0),
-            col(2.0, 2.0, w),
-            col(0.0, 2.0, 1.0),
-        ])
-        .unwrap()
-    }
+    use crate::fixtures::quarter_cylinder;
 
     #[test]
     fn the_cylinder_frame_is_a_unit_speed_rectangle_frame() {

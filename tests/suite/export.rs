@@ -131,10 +131,6 @@ fn check(s: &RationalSurface, at: &[(f64, f64)]) -> Result<(), TestCaseError> {
     Ok(())
 }
 
-fn parameters() -> impl Strategy<Value = Vec<(f64, f64)>> {
-    prop::collection::vec((0.0f64..=1.0, 0.0f64..=1.0), 8)
-}
-
 proptest! {
     #![proptest_config(config_with_rejects(CASES))]
 
@@ -142,7 +138,7 @@ proptest! {
     fn step_round_trip_of_converted_bezier_developables(
         c in dual_bezier(2..=5, true),
         seeds in reference_seeds(),
-        at in parameters(),
+        at in unit_square_samples(),
     ) {
         let s = converted(&c.curve, &seeds)?;
         check(&s, &at)?;
@@ -152,7 +148,7 @@ proptest! {
     fn step_round_trip_of_converted_bspline_developables(
         c in dual_bspline(2..=5, true, below_degree),
         seeds in reference_seeds(),
-        at in parameters(),
+        at in unit_square_samples(),
     ) {
         let s = converted(&c.curve, &seeds)?;
         check(&s, &at)?;

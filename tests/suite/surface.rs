@@ -130,10 +130,6 @@ mod converted {
         Ok(())
     }
 
-    fn parameters() -> impl Strategy<Value = Vec<(f64, f64)>> {
-        prop::collection::vec((0.0f64..=1.0, 0.0f64..=1.0), 8)
-    }
-
     proptest! {
         #![proptest_config(config_with_rejects(CASES))]
 
@@ -141,7 +137,7 @@ mod converted {
         fn transposing_converted_bezier_developables(
             c in dual_bezier(2..=5, true),
             seeds in reference_seeds(),
-            at in parameters(),
+            at in unit_square_samples(),
         ) {
             let (_, _, s) = converted(&c.curve, &seeds)?;
             check_transposed(&s, &at)?;
@@ -151,7 +147,7 @@ mod converted {
         fn transposing_converted_bspline_developables(
             c in dual_bspline(2..=5, true, below_degree),
             seeds in reference_seeds(),
-            at in parameters(),
+            at in unit_square_samples(),
         ) {
             let (_, _, s) = converted(&c.curve, &seeds)?;
             check_transposed(&s, &at)?;
@@ -235,7 +231,7 @@ mod converted {
             c in dual_bezier(2..=5, true),
             d in dual_bspline(2..=5, true, below_degree),
             seeds in reference_seeds(),
-            at in parameters(),
+            at in unit_square_samples(),
         ) {
             // One of the two is enough for a case (most pairs of seeds
             // fit one developable only).

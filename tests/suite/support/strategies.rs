@@ -326,3 +326,8 @@ pub fn bspline_over<E: Element, K: Strategy<Value = KnotVector> + 'static>(
 pub fn bspline<E: Element>() -> impl Strategy<Value = RationalBSpline<E>> {
     bspline_with::<E, _>(1..=MAX_TEST_DEGREE, homogeneous)
 }
+
+/// Eight parameter pairs (t, u) in the unit square (a patch's domain).
+pub fn unit_square_samples() -> impl Strategy<Value = Vec<(f64, f64)>> {
+    vec((0.0f64..=1.0, 0.0f64..=1.0), 8)
+}
